@@ -1,0 +1,39 @@
+"""Grasp poses G = (p, q, d) and the gripper frame G they define.
+
+Frame G (the gripper's `grasp_frame`): origin at the midpoint of the contact points, x along q - p
+(the closing axis), z along the approach direction d, y = z x x.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from regrasp_tamp.scene import Grasp
+
+GRIPPER_MAX_OPENING_M = 0.085
+
+
+def X_OG_from_grasp(grasp: Grasp) -> np.ndarray:
+    """Pose of the gripper frame G in the object frame O (4x4) for the grasp."""
+    x = (grasp.p_Oq - grasp.p_Op) / grasp.width
+    z = grasp.d_O - np.dot(grasp.d_O, x) * x
+    z /= np.linalg.norm(z)
+    X = np.eye(4)
+    X[:3, :3] = np.stack([x, np.cross(z, x), z], axis=1)
+    X[:3, 3] = 0.5 * (grasp.p_Op + grasp.p_Oq)
+    return X
+
+
+def grasp_from_X_OG(X_OG: np.ndarray, width: float) -> Grasp:
+    """The grasp whose contact points lie `width` apart along G's x axis, approaching along G's z."""
+    x, z, c = X_OG[:3, 0], X_OG[:3, 2], X_OG[:3, 3]
+    return Grasp(c - 0.5 * width * x, c + 0.5 * width * x, z.copy())
+
+
+def grasps_match(a: Grasp, b: Grasp, *, position_tol_m: float = 0.005, angle_tol_deg: float = 5.0) -> bool:
+    """True when the contact points agree within `position_tol_m` (either finger order) and the
+    approach directions within `angle_tol_deg`."""
+    same = max(np.linalg.norm(a.p_Op - b.p_Op), np.linalg.norm(a.p_Oq - b.p_Oq))
+    swapped = max(np.linalg.norm(a.p_Op - b.p_Oq), np.linalg.norm(a.p_Oq - b.p_Op))
+    cos = np.clip(np.dot(a.d_O, b.d_O) / (np.linalg.norm(a.d_O) * np.linalg.norm(b.d_O)), -1.0, 1.0)
+    return min(same, swapped) <= position_tol_m and np.degrees(np.arccos(cos)) <= angle_tol_deg
