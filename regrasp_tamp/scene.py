@@ -194,7 +194,8 @@ def parse_grasp(value, source: str, where: str) -> Grasp:
     q = _vector(d["q"], 3, source, f"{where}.q")
     approach = _vector(d["d"], 3, source, f"{where}.d")
     if abs(np.linalg.norm(approach) - 1.0) > 1e-3:
-        raise _fail(source, f"{where}.d", f"approach direction must be a unit vector (norm {np.linalg.norm(approach):.4f})")
+        norm = np.linalg.norm(approach)
+        raise _fail(source, f"{where}.d", f"approach direction must be a unit vector (norm {norm:.4f})")
     segment = q - p
     if np.linalg.norm(segment) < 1e-4:
         raise _fail(source, where, "contact points p and q coincide")

@@ -15,8 +15,12 @@ from pydrake.geometry import (
     DepthRange,
     DepthRenderCamera,
     MakeRenderEngineVtk,
+    Meshcat,
+    MeshcatVisualizer,
+    MeshcatVisualizerParams,
     RenderCameraCore,
     RenderEngineVtkParams,
+    Role,
 )
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import LoadModelDirectivesFromString, ProcessModelDirectives
@@ -130,8 +134,11 @@ def _add_camera(builder, scene_graph, spec: Camera) -> RgbdSensor:
     return sensor
 
 
-def build_station(scene: Scene, config: StationConfig | None = None) -> Station:
-    """Build the station diagram for `scene` and check the scene against its geometry."""
+def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Meshcat | None = None) -> Station:
+    """Build the station diagram for `scene` and check the scene against its geometry.
+
+    With `meshcat`, a MeshcatVisualizer (illustration geometry) is part of the diagram.
+    """
     config = config or StationConfig()
     held = scene.held_object
     if held is not None and held.grasp.width > GRIPPER_MAX_OPENING_M:
@@ -163,6 +170,9 @@ def build_station(scene: Scene, config: StationConfig | None = None) -> Station:
         scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(RenderEngineVtkParams()))
         specs = scene.cameras or default_cameras()
         cameras = {spec.name: _add_camera(robot_builder.builder(), scene_graph, spec) for spec in specs}
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(robot_builder.builder(), scene_graph, meshcat,
+                                       MeshcatVisualizerParams(role=Role.kIllustration, prefix="station"))
     station = Station(scene, robot_builder.Build(), arm, gripper, objects, cameras, specs)
     _check_no_interpenetration(station)
     return station

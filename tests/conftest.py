@@ -1,0 +1,23 @@
+import numpy as np
+import open3d as o3d
+import pytest
+
+from regrasp_tamp.paths import SCENES_DIR
+
+
+@pytest.fixture(scope="session")
+def teaser_path():
+    return SCENES_DIR / "teaser.yaml"
+
+
+@pytest.fixture(scope="session")
+def tabletop_path():
+    return SCENES_DIR / "tabletop.yaml"
+
+
+def distance_to_mesh(mesh, points: np.ndarray) -> np.ndarray:
+    """Unsigned distance from each point to a trimesh surface (open3d raycasting scene)."""
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(mesh.vertices.astype(np.float32)),
+                        o3d.core.Tensor(mesh.faces.astype(np.uint32)))
+    return scene.compute_distance(o3d.core.Tensor(np.asarray(points, dtype=np.float32))).numpy()

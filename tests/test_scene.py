@@ -1,0 +1,111 @@
+"""Scene YAML: round trip, the built plant, and one clear error per kind of bad input."""
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from regrasp_tamp.cli import main
+from regrasp_tamp.scene import Scene, SceneError
+from regrasp_tamp.station import StationConfig, build_station
+
+
+def test_yaml_round_trip(teaser_path, tmp_path):
+    scene = Scene.from_yaml(teaser_path)
+    path = tmp_path / "again.yaml"
+    path.write_text(scene.to_yaml())
+    again = Scene.from_yaml(path)
+    assert again.to_dict() == scene.to_dict()
+    assert [o.name for o in again.objects] == ["spoon", "mug"]
+    np.testing.assert_allclose(again.object("mug").X_WO, scene.object("mug").X_WO, atol=1e-8)
+    np.testing.assert_allclose(again.target_grasp.d_O, [0, 0, 1])
+
+
+def _write(tmp_path, data) -> str:
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
+
+
+def _base(teaser_path):
+    return yaml.safe_load(teaser_path.read_text())
+
+
+@pytest.mark.parametrize(
+    "mutate, field",
+    [
+        (lambda d: d["objects"][1].update(X_WO={"translation": [0.4, 0.1]}), "objects[1].X_WO.translation"),
+        (lambda d: d["objects"][1].update(X_WO={"translation": "here"}), "objects[1].X_WO.translation"),
+        (lambda d: d["target"]["grasp"].update(d=[0, 0, 2.0]), "target.grasp.d"),
+        (lambda d: d["target"].update(object="fork"), "target.object"),
+        (lambda d: d.pop("target"), "missing field(s) ['target']"),
+        (lambda d: d["objects"][0].update(X_WO={"translation": [0.4, 0, 0]}), "objects[0]"),
+        (lambda d: d["objects"][1].update(colour="red"), "objects[1]"),
+    ],
+)
+def test_malformed_scene_names_file_and_field(teaser_path, tmp_path, mutate, field):
+    data = _base(teaser_path)
+    mutate(data)
+    path = _write(tmp_path, data)
+    with pytest.raises(SceneError) as err:
+        Scene.from_yaml(path)
+    message = str(err.value)
+    assert path in message and field in message and "\n" not in message
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(SceneError, match="scene file not found"):
+        Scene.from_yaml(tmp_path / "nope.yaml")
+
+
+def test_unknown_asset_is_named(teaser_path, tmp_path):
+    data = _base(teaser_path)
+    data["objects"][1]["asset"] = "teapot_99"
+    path = _write(tmp_path, data)
+    with pytest.raises(SceneError, match=r"objects\[1\].asset: unknown asset 'teapot_99'"):
+        build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+
+
+def test_interpenetrating_objects_are_refused(tabletop_path, tmp_path):
+    data = yaml.safe_load(tabletop_path.read_text())
+    data["objects"][1]["X_WO"]["translation"] = [0.40, 0.15, 0.0]  # the bowl on top of the spoon
+    path = _write(tmp_path, data)
+    with pytest.raises(SceneError, match="'spoon' and 'bowl' interpenetrate|'bowl' and 'spoon' interpenetrate"):
+        build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+
+
+def test_held_object_sits_between_the_fingers(teaser_path):
+    station = build_station(Scene.from_yaml(teaser_path), StationConfig(cameras=False))
+    plant = station.plant
+    context = plant.CreateDefaultContext()
+    X_WO = plant.EvalBodyPoseInWorld(context, station.object_body("spoon")).GetAsMatrix4()
+    grasp = station.scene.object("spoon").grasp
+    p_W = X_WO[:3, :3] @ grasp.p_Op + X_WO[:3, 3]
+    q_W = X_WO[:3, :3] @ grasp.p_Oq + X_WO[:3, 3]
+    fingers = [plant.GetBodyByName(n, station.gripper).EvalPoseInWorld(context).translation()
+               for n in ("left_finger", "right_finger")]
+    # each contact point lies on the inner face plane of a finger
+    X_WG = station.grasp_frame().CalcPoseInWorld(context)
+    x_G = X_WG.rotation().matrix()[:, 0]
+    assert {round(float(np.dot(c - X_WG.translation(), x_G)), 5) for c in (p_W, q_W)} == \
+        {round(float(np.dot(f - X_WG.translation(), x_G)), 5) for f in fingers}
+
+
+def test_scene_cli_json_and_html(teaser_path, tmp_path, capsys):
+    html = tmp_path / "scene.html"
+    assert main(["scene", str(teaser_path), "--json", "--html", str(html)]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["robot_joints"] == ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                       "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+    assert summary["gripper_joints"] == ["left_finger_joint", "right_finger_joint"]
+    assert set(summary["objects"]) == {"spoon", "mug"}
+    assert summary["objects"]["mug"]["translation"] == pytest.approx([0.45, -0.2, 0.0])
+    text = html.read_text()
+    assert "<html" in text.lower() and "three" in text.lower() and len(text) > 100_000
+
+
+def test_scene_cli_error_is_one_line(tmp_path, capsys):
+    assert main(["scene", str(tmp_path / "missing.yaml")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "scene file not found" in err and "\n" not in err
