@@ -1,0 +1,322 @@
+"""The physics stability oracle: is an object resting stably on a support (or the ground)?
+
+Protocol (the paper's released evaluation, with a simulated-time limit instead of wall-clock time):
+the support is dynamic and settled on the ground first; the object starts at the queried pose
+X_SO (object frame O in the settled support frame S), raised 1 cm; an initial penetration deeper
+than `penetration_tol_m` fails; the world is simulated until the object's linear speed is below
+0.005 m/s and its angular speed below 0.1 rad/s, or `max_sim_time_s` of simulated time passes.
+Unstable if the object moved more than 3 cm or turned more than 30 deg, or the support moved more
+than 2 cm or turned more than 10 deg; a pose that ends on the ground instead of the support is not
+a placement on the support.
+
+Two engines share the protocol: PyBullet (fast; labels the dataset) and Drake hydroelastic (the
+engine the robot executes in; `regrasp_tamp.stability_drake`). `benchmarks/bench_oracle.py`
+measures how often their verdicts agree.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from regrasp_tamp.assets.library import Asset, asset_sdf, get_asset
+
+GROUND = "ground"
+RAISE_M = 0.01
+_MAX_COMPOUND = 16
+REASONS = ("stable", "penetration", "fell_off", "floating", "slid", "toppled", "support_moved", "not_settled")
+
+
+@dataclass(frozen=True)
+class OracleConfig:
+    raise_m: float = RAISE_M
+    penetration_tol_m: float = 0.002
+    max_sim_time_s: float = 3.0
+    min_sim_time_s: float = 0.1
+    settle_linear_m_s: float = 0.005
+    settle_angular_rad_s: float = 0.1
+    settled_steps: int = 10
+    max_object_translation_m: float = 0.03
+    max_object_rotation_deg: float = 30.0
+    max_support_translation_m: float = 0.02
+    max_support_rotation_deg: float = 10.0
+    time_step_s: float = 1.0 / 240.0
+    friction: float = 0.5
+    spinning_friction: float = 0.001
+    rolling_friction: float = 0.0001
+
+
+@dataclass(frozen=True)
+class Dynamics:
+    """Physical parameters of one trial (nominal unless randomised)."""
+
+    mass_scale: float = 1.0
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
+    friction: float | None = None  # None: the config's nominal values
+    spinning_friction: float | None = None
+    rolling_friction: float | None = None
+
+    @staticmethod
+    def randomised(rng: np.random.Generator, config: OracleConfig = OracleConfig()) -> Dynamics:
+        """The paper's randomisation: mass x U[0.9, 1.1], gravity (+-0.1, +-0.1, -9.81 +- 0.1),
+        friction U[0.3, 0.7]. PyBullet's spinning and rolling coefficients are lengths, not
+        ratios: they get the same U[0.3, 0.7] factor relative to their nominal values, since 0.5
+        itself would stop any rolling."""
+        factor = rng.uniform(0.3, 0.7, 2) / 0.5
+        return Dynamics(
+            mass_scale=float(rng.uniform(0.9, 1.1)),
+            gravity=(float(rng.uniform(-0.1, 0.1)), float(rng.uniform(-0.1, 0.1)), float(-9.81 + rng.uniform(-0.1, 0.1))),
+            friction=float(rng.uniform(0.3, 0.7)),
+            spinning_friction=float(config.spinning_friction * factor[0]),
+            rolling_friction=float(config.rolling_friction * factor[1]),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class StabilityResult:
+    """The oracle's verdict. Poses are in the settled support frame S (the world for the ground)."""
+
+    stable: bool
+    reason: str
+    X_SO_rest: np.ndarray = field(repr=False)
+    contacts_S: np.ndarray = field(repr=False)  # (k, 3) object-support contact points on the support
+    object_translation_m: float
+    object_rotation_deg: float
+    support_translation_m: float
+    support_rotation_deg: float
+    sim_time_s: float
+
+    def to_dict(self) -> dict:
+        return {
+            "stable": self.stable,
+            "reason": self.reason,
+            "X_SO_rest": np.round(self.X_SO_rest, 6).tolist(),
+            "num_contacts": len(self.contacts_S),
+            "object_translation_m": round(self.object_translation_m, 5),
+            "object_rotation_deg": round(self.object_rotation_deg, 3),
+            "support_translation_m": round(self.support_translation_m, 5),
+            "support_rotation_deg": round(self.support_rotation_deg, 3),
+            "sim_time_s": round(self.sim_time_s, 3),
+        }
+
+
+def pose_change(X_a: np.ndarray, X_b: np.ndarray) -> tuple[float, float]:
+    """Translation (m) and rotation angle (deg) between two poses."""
+    dR = X_a[:3, :3].T @ X_b[:3, :3]
+    angle = np.degrees(np.arccos(np.clip((np.trace(dR) - 1.0) / 2.0, -1.0, 1.0)))
+    return float(np.linalg.norm(X_b[:3, 3] - X_a[:3, 3])), float(angle)
+
+
+def verdict(config: OracleConfig, X_WO_target: np.ndarray, X_WO_rest: np.ndarray, X_WS_start: np.ndarray,
+            X_WS_rest: np.ndarray, touches_support: bool, touches_ground: bool, settled: bool,
+            has_support: bool) -> tuple[bool, str, float, float, float, float]:
+    """Apply the protocol's thresholds to a finished trial (shared by both engines)."""
+    dp, dth = pose_change(X_WO_target, X_WO_rest)
+    sp, sth = pose_change(X_WS_start, X_WS_rest) if has_support else (0.0, 0.0)
+    if has_support and (sp > config.max_support_translation_m or sth > config.max_support_rotation_deg):
+        reason = "support_moved"
+    elif has_support and touches_ground and not touches_support:
+        reason = "fell_off"
+    elif dp > config.max_object_translation_m or dth > config.max_object_rotation_deg:
+        if dth > config.max_object_rotation_deg:
+            reason = "toppled"
+        elif X_WO_target[2, 3] - X_WO_rest[2, 3] > config.max_object_translation_m:
+            reason = "floating"
+        else:
+            reason = "slid"
+    elif not settled:
+        reason = "not_settled"
+    else:
+        reason = "stable"
+    return reason == "stable", reason, dp, dth, sp, sth
+
+
+class BulletOracle:
+    """The oracle on PyBullet (DIRECT). One instance per process; collision shapes are cached."""
+
+    def __init__(self, config: OracleConfig | None = None):
+        import pybullet
+
+        self.config = config or OracleConfig()
+        self.pb = pybullet
+        self.client = pybullet.connect(pybullet.DIRECT)
+        self._shapes: dict[str, int] = {}
+        self._settled: dict[str, np.ndarray] = {}
+        plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=self.client)
+        self.ground = pybullet.createMultiBody(0, plane, physicsClientId=self.client)
+
+    def _shapes_of(self, asset: Asset) -> list[int]:
+        """Compound collision shapes of the asset's convex parts (PyBullet takes <= 16 per compound)."""
+        if asset.name not in self._shapes:
+            folder = asset_sdf(asset).parent
+            files = [str(folder / f"collision_{i:02d}.obj") for i in range(len(asset.parts))]
+            chunks = [files[i:i + _MAX_COMPOUND] for i in range(0, len(files), _MAX_COMPOUND)]
+            self._shapes[asset.name] = [
+                self.pb.createCollisionShapeArray(shapeTypes=[self.pb.GEOM_MESH] * len(chunk), fileNames=chunk,
+                                                  physicsClientId=self.client)
+                for chunk in chunks]
+        return self._shapes[asset.name]
+
+    @staticmethod
+    def _principal(asset: Asset) -> np.ndarray:
+        """X_OI: the inertial frame I (centre of mass, principal axes) in the asset frame O."""
+        values, vectors = np.linalg.eigh(asset.I_SScm_O)
+        if np.linalg.det(vectors) < 0:
+            vectors[:, 0] *= -1
+        X = np.eye(4)
+        X[:3, :3], X[:3, 3] = vectors, asset.p_OScm
+        return X
+
+    def _create(self, asset: Asset, X_WO: np.ndarray, dynamics: Dynamics) -> int:
+        X_OI = self._principal(asset)
+        inertia_diag = np.linalg.eigh(asset.I_SScm_O)[0] * dynamics.mass_scale
+        shapes = self._shapes_of(asset)
+        # Parts beyond the first compound ride on massless-ish links welded at the body frame O.
+        extra = len(shapes) - 1
+        body = self.pb.createMultiBody(
+            baseMass=asset.mass_kg * dynamics.mass_scale,
+            baseCollisionShapeIndex=shapes[0],
+            basePosition=X_WO[:3, 3].tolist(),
+            baseOrientation=Rotation.from_matrix(X_WO[:3, :3]).as_quat().tolist(),
+            baseInertialFramePosition=X_OI[:3, 3].tolist(),
+            baseInertialFrameOrientation=Rotation.from_matrix(X_OI[:3, :3]).as_quat().tolist(),
+            linkMasses=[1e-6] * extra, linkCollisionShapeIndices=shapes[1:], linkVisualShapeIndices=[-1] * extra,
+            linkPositions=[[0.0, 0.0, 0.0]] * extra, linkOrientations=[[0.0, 0.0, 0.0, 1.0]] * extra,
+            linkInertialFramePositions=[[0.0, 0.0, 0.0]] * extra,
+            linkInertialFrameOrientations=[[0.0, 0.0, 0.0, 1.0]] * extra,
+            linkParentIndices=[0] * extra, linkJointTypes=[self.pb.JOINT_FIXED] * extra,
+            linkJointAxis=[[0.0, 0.0, 1.0]] * extra,
+            physicsClientId=self.client,
+        )
+        c = self.config
+        friction = {
+            "lateralFriction": c.friction if dynamics.friction is None else dynamics.friction,
+            "spinningFriction": c.spinning_friction if dynamics.spinning_friction is None
+            else dynamics.spinning_friction,
+            "rollingFriction": c.rolling_friction if dynamics.rolling_friction is None else dynamics.rolling_friction,
+        }
+        self.pb.changeDynamics(body, -1, localInertiaDiagonal=inertia_diag.tolist(), physicsClientId=self.client,
+                               **friction)
+        for link in range(extra):
+            self.pb.changeDynamics(body, link, physicsClientId=self.client, **friction)
+        return body
+
+    def _pose(self, body: int, X_OI: np.ndarray) -> np.ndarray:
+        """X_WO from PyBullet's base pose, which is that of the inertial frame I."""
+        position, quaternion = self.pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
+        X_WI = np.eye(4)
+        X_WI[:3, :3], X_WI[:3, 3] = Rotation.from_quat(quaternion).as_matrix(), position
+        return X_WI @ np.linalg.inv(X_OI)
+
+    def _simulate(self, bodies: list[int], watch: int) -> tuple[float, bool]:
+        c = self.config
+        t, still = 0.0, 0
+        while t < c.max_sim_time_s:
+            self.pb.stepSimulation(physicsClientId=self.client)
+            t += c.time_step_s
+            v, w = self.pb.getBaseVelocity(watch, physicsClientId=self.client)
+            if t >= c.min_sim_time_s and np.linalg.norm(v) < c.settle_linear_m_s and \
+                    np.linalg.norm(w) < c.settle_angular_rad_s:
+                still += 1
+                if still >= c.settled_steps:
+                    return t, True
+            else:
+                still = 0
+        return t, False
+
+    def settled_support_pose(self, support: Asset, dynamics: Dynamics = Dynamics()) -> np.ndarray:
+        """X_WS of the support after it settles on the ground from its canonical pose."""
+        key = support.name if dynamics == Dynamics() else None
+        if key in self._settled:
+            return self._settled[key]
+        self._world(dynamics)
+        body = self._create(support, np.eye(4), dynamics)
+        self._simulate([body], body)
+        X_WS = self._pose(body, self._principal(support))
+        self.pb.removeBody(body, physicsClientId=self.client)
+        if key is not None:
+            self._settled[key] = X_WS
+        return X_WS
+
+    def _world(self, dynamics: Dynamics) -> None:
+        self.pb.setGravity(*dynamics.gravity, physicsClientId=self.client)
+        self.pb.setPhysicsEngineParameter(fixedTimeStep=self.config.time_step_s, numSolverIterations=50,
+                                          physicsClientId=self.client)
+
+    def drop(self, obj: Asset, support: Asset | None, X_SO_start: np.ndarray,
+             dynamics: Dynamics = Dynamics()) -> np.ndarray:
+        """Release the object at X_SO_start above the settled support; return its resting X_SO."""
+        X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)
+        self._world(dynamics)
+        support_body = self._create(support, X_WS, dynamics) if support is not None else None
+        body = self._create(obj, X_WS @ X_SO_start, dynamics)
+        try:
+            self._simulate([body], body)
+            X_WS_rest = self._pose(support_body, self._principal(support)) if support is not None else X_WS
+            return np.linalg.inv(X_WS_rest) @ self._pose(body, self._principal(obj))
+        finally:
+            for b in (body, support_body):
+                if b is not None:
+                    self.pb.removeBody(b, physicsClientId=self.client)
+
+    def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
+              dynamics: Dynamics = Dynamics()) -> StabilityResult:
+        c = self.config
+        X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)
+        self._world(dynamics)
+        support_body = self._create(support, X_WS, dynamics) if support is not None else None
+        X_WO_target = X_WS @ X_SO
+        X_WO_start = X_WO_target.copy()
+        X_WO_start[2, 3] += c.raise_m
+        body = self._create(obj, X_WO_start, dynamics)
+        bodies = [b for b in (body, support_body) if b is not None]
+        try:
+            self.pb.performCollisionDetection(physicsClientId=self.client)
+            depth = 0.0
+            for other in (self.ground, support_body):
+                if other is not None:
+                    points = self.pb.getClosestPoints(body, other, 0.0, physicsClientId=self.client)
+                    depth = max([depth] + [-p[8] for p in points])
+            if depth > c.penetration_tol_m:
+                return StabilityResult(False, "penetration", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
+            sim_time, settled = self._simulate(bodies, body)
+            X_WO_rest = self._pose(body, self._principal(obj))
+            X_WS_rest = self._pose(support_body, self._principal(support)) if support is not None else X_WS
+            on_support = self.pb.getContactPoints(body, support_body, physicsClientId=self.client) \
+                if support is not None else self.pb.getContactPoints(body, self.ground, physicsClientId=self.client)
+            on_ground = self.pb.getContactPoints(body, self.ground, physicsClientId=self.client)
+            stable, reason, dp, dth, sp, sth = verdict(
+                c, X_WO_target, X_WO_rest, X_WS, X_WS_rest, bool(on_support), bool(on_ground), settled,
+                support is not None)
+            X_SW = np.linalg.inv(X_WS_rest)
+            contacts_W = np.array([p[6] for p in on_support]).reshape(-1, 3)
+            contacts_S = contacts_W @ X_SW[:3, :3].T + X_SW[:3, 3]
+            return StabilityResult(stable, reason, X_SW @ X_WO_rest, contacts_S, dp, dth, sp, sth, sim_time)
+        finally:
+            for b in bodies:
+                self.pb.removeBody(b, physicsClientId=self.client)
+
+
+@functools.cache
+def _bullet_oracle() -> BulletOracle:
+    return BulletOracle()
+
+
+def check_placement(object_name: str, support_name: str, X_SO: np.ndarray, *, engine: str = "bullet",
+                    dynamics: Dynamics = Dynamics()) -> StabilityResult:
+    """Run the oracle on one pose of `object_name` in the frame of `support_name` (or "ground")."""
+    X_SO = np.asarray(X_SO, dtype=float)
+    if X_SO.shape != (4, 4) or not np.all(np.isfinite(X_SO)):
+        raise ValueError(f"pose must be a finite 4x4 transform, got shape {X_SO.shape}")
+    obj = get_asset(object_name)
+    support = None if support_name == GROUND else get_asset(support_name)
+    if engine == "bullet":
+        return _bullet_oracle().check(obj, support, X_SO, dynamics)
+    if engine == "drake":
+        from regrasp_tamp.stability_drake import DrakeOracle
+
+        return DrakeOracle().check(obj, support, X_SO, dynamics)
+    raise ValueError(f"unknown engine '{engine}' (use bullet or drake)")

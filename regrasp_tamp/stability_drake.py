@@ -1,0 +1,128 @@
+"""The stability oracle's protocol in Drake (hydroelastic contact), the engine the robot executes in.
+
+Used to measure how far the PyBullet labels can be trusted (`benchmarks/bench_oracle.py`); only
+nominal dynamics are supported here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from regrasp_tamp.assets.library import Asset, asset_sdf
+from regrasp_tamp.paths import SDF_DIR
+from regrasp_tamp.stability import Dynamics, OracleConfig, StabilityResult, verdict
+
+
+@dataclass(frozen=True)
+class DrakeOracleConfig:
+    time_step_s: float = 0.002
+    contact_model: str = "hydroelastic_with_fallback"
+    discrete_contact_approximation: str = "lagged"
+    check_interval_s: float = 0.01
+
+
+class DrakeOracle:
+    def __init__(self, config: OracleConfig | None = None, drake_config: DrakeOracleConfig | None = None):
+        self.config = config or OracleConfig()
+        self.drake_config = drake_config or DrakeOracleConfig()
+
+    def _build(self, obj: Asset, support: Asset | None):
+        d = self.drake_config
+        builder = DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+            time_step=d.time_step_s, contact_model=d.contact_model,
+            discrete_contact_approximation=d.discrete_contact_approximation), builder)
+        parser = Parser(plant)
+        parser.SetAutoRenaming(True)
+        parser.AddModels(str(SDF_DIR / "table.sdf"))
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table_top"))
+        object_model = parser.AddModels(str(asset_sdf(obj)))[0]
+        support_model = parser.AddModels(str(asset_sdf(support)))[0] if support is not None else None
+        plant.Finalize()
+        diagram = builder.Build()
+        object_body = plant.GetBodyByName(obj.name, object_model)
+        support_body = plant.GetBodyByName(support.name, support_model) if support is not None else None
+        return diagram, plant, scene_graph, object_body, support_body
+
+    def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
+              dynamics: Dynamics = Dynamics()) -> StabilityResult:
+        if dynamics != Dynamics():
+            raise ValueError("the Drake oracle runs nominal dynamics only")
+        c, d = self.config, self.drake_config
+        diagram, plant, scene_graph, object_body, support_body = self._build(obj, support)
+        context = diagram.CreateDefaultContext()
+        plant_context = plant.GetMyContextFromRoot(context)
+        simulator = Simulator(diagram, context)
+        X_WS = np.eye(4)
+        if support_body is not None:
+            plant.SetFreeBodyPose(plant_context, object_body, RigidTransform([5.0, 5.0, 5.0]))
+            object_body.Lock(plant_context)
+            plant.SetFreeBodyPose(plant_context, support_body, RigidTransform())
+            self._run(simulator, plant, plant_context, support_body)
+            object_body.Unlock(plant_context)
+            X_WS = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
+        X_WO_target = X_WS @ X_SO
+        X_WO_start = X_WO_target.copy()
+        X_WO_start[2, 3] += c.raise_m
+        plant.SetFreeBodyPose(plant_context, object_body, RigidTransform(X_WO_start))
+        depth = self._penetration(plant, scene_graph, plant_context, object_body)
+        if depth > c.penetration_tol_m:
+            return StabilityResult(False, "penetration", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
+        start = context.get_time()
+        settled = self._run(simulator, plant, plant_context, object_body)
+        X_WO_rest = object_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
+        X_WS_rest = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4() if support_body is not None else X_WS
+        touching = self._touching(plant, scene_graph, plant_context, object_body)
+        on_support = int(support_body.index()) in touching if support_body is not None else bool(touching)
+        on_ground = any(support_body is None or i != int(support_body.index()) for i in touching)
+        stable, reason, dp, dth, sp, sth = verdict(c, X_WO_target, X_WO_rest, X_WS, X_WS_rest, on_support, on_ground,
+                                                   settled, support_body is not None)
+        return StabilityResult(stable, reason, np.linalg.inv(X_WS_rest) @ X_WO_rest, np.zeros((0, 3)), dp, dth, sp,
+                               sth, context.get_time() - start)
+
+    def _run(self, simulator, plant, plant_context, body) -> bool:
+        c, d = self.config, self.drake_config
+        start, still = simulator.get_context().get_time(), 0
+        needed = max(1, int(round(c.settled_steps * c.time_step_s / d.check_interval_s)))
+        while simulator.get_context().get_time() - start < c.max_sim_time_s:
+            simulator.AdvanceTo(simulator.get_context().get_time() + d.check_interval_s)
+            V = body.EvalSpatialVelocityInWorld(plant_context)
+            elapsed = simulator.get_context().get_time() - start
+            if elapsed >= c.min_sim_time_s and np.linalg.norm(V.translational()) < c.settle_linear_m_s and \
+                    np.linalg.norm(V.rotational()) < c.settle_angular_rad_s:
+                still += 1
+                if still >= needed:
+                    return True
+            else:
+                still = 0
+        return False
+
+    @staticmethod
+    def _penetration(plant, scene_graph, plant_context, object_body) -> float:
+        query = plant.get_geometry_query_input_port().Eval(plant_context)
+        own = set(plant.GetCollisionGeometriesForBody(object_body))
+        depth = 0.0
+        for pair in query.ComputePointPairPenetration():
+            if (pair.id_A in own) != (pair.id_B in own):
+                depth = max(depth, pair.depth)
+        return depth
+
+    @staticmethod
+    def _touching(plant, scene_graph, plant_context, object_body, margin_m: float = 0.002) -> set[int]:
+        """Body indices whose collision geometry lies within `margin_m` of the object."""
+        query = plant.get_geometry_query_input_port().Eval(plant_context)
+        inspector = query.inspector()
+        own = set(plant.GetCollisionGeometriesForBody(object_body))
+        touching = set()
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(margin_m):
+            if (pair.id_A in own) != (pair.id_B in own):
+                other = pair.id_B if pair.id_A in own else pair.id_A
+                touching.add(int(plant.GetBodyFromFrameId(inspector.GetFrameId(other)).index()))
+        return touching
