@@ -111,6 +111,64 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_datagen(args) -> int:
+    from regrasp_tamp.placement.data import PlacementDataset
+
+    if args.stats:
+        stats = PlacementDataset(args.stats).stats()
+        if args.json:
+            _print_json(stats)
+        else:
+            print(f"{stats['split']}: {stats['num_pairs']} pairs, {stats['total']['stable']} stable, "
+                  f"{stats['total']['unstable']} unstable poses")
+        return 0
+    if not args.out:
+        raise ValueError("--out DIR is required to generate (or --stats DIR to summarise)")
+    import time
+
+    from regrasp_tamp.datagen import generate_dataset
+
+    start = time.time()
+    dataset = generate_dataset(args.split, args.out, workers=args.workers, limit=args.limit, seed=args.seed)
+    total = dataset.stats()["total"]
+    print(f"{args.split}: {len(dataset.pairs)} pairs, {total['stable']} stable and {total['unstable']} unstable "
+          f"poses in {args.out} ({time.time() - start:.0f} s)")
+    return 0
+
+
+def _parse_pose_arg(text: str):
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
+    try:
+        values = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise ValueError(f"--pose: expected 6 numbers 'x y z roll pitch yaw' (m, deg), got '{text}'") from None
+    if len(values) != 6 or not all(np.isfinite(values)):
+        raise ValueError(f"--pose: expected 6 finite numbers 'x y z roll pitch yaw' (m, deg), got '{text}'")
+    X = np.eye(4)
+    X[:3, :3] = Rotation.from_euler("xyz", values[3:], degrees=True).as_matrix()
+    X[:3, 3] = values[:3]
+    return X
+
+
+def cmd_check_placement(args) -> int:
+    import numpy as np
+
+    from regrasp_tamp.stability import Dynamics, check_placement
+
+    dynamics = Dynamics.randomised(np.random.default_rng(args.randomise)) if args.randomise is not None \
+        else Dynamics()
+    result = check_placement(args.object, args.support, _parse_pose_arg(args.pose), engine=args.engine,
+                             dynamics=dynamics)
+    if args.json:
+        _print_json({"object": args.object, "support": args.support, "engine": args.engine, **result.to_dict()})
+    else:
+        print(f"{args.object} on {args.support}: {'stable' if result.stable else 'unstable'} ({result.reason}); "
+              f"moved {result.object_translation_m * 100:.1f} cm / {result.object_rotation_deg:.1f} deg")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="regrasp", description="Regrasp planning by learning to place, on Drake.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -128,6 +186,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--clouds", action="store_true", help="also render the cameras and count cloud points")
     p.add_argument("--port", type=int, help="serve MeshCat live on this port")
     p.set_defaults(func=cmd_scene)
+
+    p = sub.add_parser("datagen", help="generate the physics-labelled placement dataset, or summarise one")
+    p.add_argument("--split", choices=("train", "test"), default="train")
+    p.add_argument("--out", metavar="DIR", help="dataset folder (resumes if it exists)")
+    p.add_argument("--workers", type=int, default=2, help="parallel worker processes (default 2)")
+    p.add_argument("--limit", type=int, metavar="K", help="only the first K pairs (quick runs)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--stats", metavar="DIR", help="print counts per pair and label of an existing dataset")
+    p.add_argument("--json", action="store_true", help="with --stats: print JSON")
+    p.set_defaults(func=cmd_datagen)
+
+    p = sub.add_parser("check-placement", help="run the stability oracle on one pose")
+    p.add_argument("object", help="object asset name, e.g. spoon_00")
+    p.add_argument("support", help="support asset name, or 'ground'")
+    p.add_argument("--pose", required=True, help="'x y z roll pitch yaw' of the object in the support frame (m, deg)")
+    p.add_argument("--engine", choices=("bullet", "drake"), default="bullet")
+    p.add_argument("--randomise", type=int, metavar="SEED", help="randomise the dynamics with this seed")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_check_placement)
 
     p = sub.add_parser("demo", help="run the main job on the default scene and write an HTML replay")
     p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")

@@ -23,11 +23,12 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import Asset, asset_sdf, get_asset
+from regrasp_tamp.placement.data import GROUND, REASONS
 
-GROUND = "ground"
+__all__ = ["GROUND", "REASONS", "BulletOracle", "Dynamics", "OracleConfig", "StabilityResult", "check_placement"]
+
 RAISE_M = 0.01
 _MAX_COMPOUND = 16
-REASONS = ("stable", "penetration", "fell_off", "floating", "slid", "toppled", "support_moved", "not_settled")
 
 
 @dataclass(frozen=True)
@@ -68,11 +69,15 @@ class Dynamics:
         factor = rng.uniform(0.3, 0.7, 2) / 0.5
         return Dynamics(
             mass_scale=float(rng.uniform(0.9, 1.1)),
-            gravity=(float(rng.uniform(-0.1, 0.1)), float(rng.uniform(-0.1, 0.1)), float(-9.81 + rng.uniform(-0.1, 0.1))),
+            gravity=(float(rng.uniform(-0.1, 0.1)), float(rng.uniform(-0.1, 0.1)),
+                     float(-9.81 + rng.uniform(-0.1, 0.1))),
             friction=float(rng.uniform(0.3, 0.7)),
             spinning_friction=float(config.spinning_friction * factor[0]),
             rolling_friction=float(config.rolling_friction * factor[1]),
         )
+
+
+NOMINAL = Dynamics()
 
 
 @dataclass(frozen=True, eq=False)
@@ -227,9 +232,9 @@ class BulletOracle:
                 still = 0
         return t, False
 
-    def settled_support_pose(self, support: Asset, dynamics: Dynamics = Dynamics()) -> np.ndarray:
+    def settled_support_pose(self, support: Asset, dynamics: Dynamics = NOMINAL) -> np.ndarray:
         """X_WS of the support after it settles on the ground from its canonical pose."""
-        key = support.name if dynamics == Dynamics() else None
+        key = support.name if dynamics == NOMINAL else None
         if key in self._settled:
             return self._settled[key]
         self._world(dynamics)
@@ -247,7 +252,7 @@ class BulletOracle:
                                           physicsClientId=self.client)
 
     def drop(self, obj: Asset, support: Asset | None, X_SO_start: np.ndarray,
-             dynamics: Dynamics = Dynamics()) -> np.ndarray:
+             dynamics: Dynamics = NOMINAL) -> np.ndarray:
         """Release the object at X_SO_start above the settled support; return its resting X_SO."""
         X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)
         self._world(dynamics)
@@ -263,7 +268,7 @@ class BulletOracle:
                     self.pb.removeBody(b, physicsClientId=self.client)
 
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
-              dynamics: Dynamics = Dynamics()) -> StabilityResult:
+              dynamics: Dynamics = NOMINAL) -> StabilityResult:
         c = self.config
         X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)
         self._world(dynamics)
@@ -306,7 +311,7 @@ def _bullet_oracle() -> BulletOracle:
 
 
 def check_placement(object_name: str, support_name: str, X_SO: np.ndarray, *, engine: str = "bullet",
-                    dynamics: Dynamics = Dynamics()) -> StabilityResult:
+                    dynamics: Dynamics = NOMINAL) -> StabilityResult:
     """Run the oracle on one pose of `object_name` in the frame of `support_name` (or "ground")."""
     X_SO = np.asarray(X_SO, dtype=float)
     if X_SO.shape != (4, 4) or not np.all(np.isfinite(X_SO)):

@@ -17,7 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from regrasp_tamp.assets.library import Asset, asset_sdf
 from regrasp_tamp.paths import SDF_DIR
-from regrasp_tamp.stability import Dynamics, OracleConfig, StabilityResult, verdict
+from regrasp_tamp.stability import NOMINAL, Dynamics, OracleConfig, StabilityResult, verdict
 
 
 @dataclass(frozen=True)
@@ -52,10 +52,10 @@ class DrakeOracle:
         return diagram, plant, scene_graph, object_body, support_body
 
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
-              dynamics: Dynamics = Dynamics()) -> StabilityResult:
-        if dynamics != Dynamics():
+              dynamics: Dynamics = NOMINAL) -> StabilityResult:
+        if dynamics != NOMINAL:
             raise ValueError("the Drake oracle runs nominal dynamics only")
-        c, d = self.config, self.drake_config
+        c = self.config
         diagram, plant, scene_graph, object_body, support_body = self._build(obj, support)
         context = diagram.CreateDefaultContext()
         plant_context = plant.GetMyContextFromRoot(context)

@@ -1,0 +1,1 @@
+"""Stable-placement prediction (numpy + torch only; nothing of Drake, the station or the planner)."""

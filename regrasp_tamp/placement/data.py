@@ -1,0 +1,115 @@
+"""The placement dataset on disk, and its loader (numpy only: training imports nothing of Drake).
+
+Layout of a dataset folder:
+    manifest.json            version, split, seed, and per pair its shard file and label counts
+    clouds.npz               per asset name: (V, 1024, 3) float32 partial views in the asset frame
+    shards/OBJ__SUP.npz      one (object, support) pair; SUP is "ground" for the table
+A shard holds N poses X_SO (object frame in the settled support frame), their labels, and the
+object-support contact points on the support (flat (M, 3) with offsets (N + 1)).
+npz, not HDF5: one small self-contained file per pair is written atomically (temp file, rename),
+so a killed run loses nothing already written and resumes by skipping pairs whose shard exists,
+and reading needs nothing beyond numpy.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+FORMAT_VERSION = 1
+GROUND = "ground"
+REASONS = ("stable", "penetration", "fell_off", "floating", "slid", "toppled", "support_moved", "not_settled")
+SOURCES = ("drop", "perturbed", "sunk", "lifted")
+
+
+def pair_key(object_name: str, support_name: str) -> str:
+    return f"{object_name}__{support_name}"
+
+
+@dataclass(frozen=True, eq=False)
+class PairData:
+    """All labelled poses of one (object, support) pair."""
+
+    object_name: str
+    support_name: str
+    X_SO: np.ndarray  # (N, 4, 4)
+    stable: np.ndarray  # (N,) bool
+    reason: np.ndarray  # (N,) int8 index into REASONS
+    source: np.ndarray  # (N,) int8 index into SOURCES
+    contacts: np.ndarray  # (M, 3) contact points on the support, support frame
+    contact_offsets: np.ndarray  # (N + 1,)
+
+    def __len__(self) -> int:
+        return len(self.stable)
+
+    def contacts_of(self, i: int) -> np.ndarray:
+        return self.contacts[self.contact_offsets[i]:self.contact_offsets[i + 1]]
+
+    def counts(self) -> dict[str, int]:
+        counts = {"stable": int(self.stable.sum()), "unstable": int((~self.stable).sum())}
+        for k, reason in enumerate(REASONS[1:], start=1):
+            counts[reason] = int((self.reason == k).sum())
+        return counts
+
+    def save(self, path: Path) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez_compressed(tmp, object_name=self.object_name, support_name=self.support_name,
+                            X_SO=self.X_SO.astype(np.float32), stable=self.stable, reason=self.reason,
+                            source=self.source, contacts=self.contacts.astype(np.float32),
+                            contact_offsets=self.contact_offsets.astype(np.int32), version=FORMAT_VERSION)
+        tmp.replace(path)
+
+    @staticmethod
+    def load(path: Path) -> PairData:
+        with np.load(path) as f:
+            if int(f["version"]) != FORMAT_VERSION:
+                raise ValueError(f"{path}: shard format {int(f['version'])}, this code reads {FORMAT_VERSION}")
+            return PairData(str(f["object_name"]), str(f["support_name"]), f["X_SO"].astype(np.float64),
+                            f["stable"], f["reason"], f["source"], f["contacts"], f["contact_offsets"])
+
+
+def write_manifest(root: Path, manifest: dict) -> None:
+    tmp = root / "manifest.json.tmp"
+    tmp.write_text(json.dumps(manifest, indent=1, sort_keys=True))
+    tmp.replace(root / "manifest.json")
+
+
+class PlacementDataset:
+    """Read access to a generated dataset folder."""
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+        manifest = self.root / "manifest.json"
+        if not manifest.is_file():
+            raise ValueError(f"{self.root}: not a placement dataset (no manifest.json)")
+        self.manifest = json.loads(manifest.read_text())
+        with np.load(self.root / "clouds.npz") as f:
+            self.clouds = {name: f[name] for name in f.files}
+        self._cache: dict[str, PairData] = {}
+
+    @property
+    def split(self) -> str:
+        return self.manifest["split"]
+
+    @property
+    def pairs(self) -> list[str]:
+        return sorted(self.manifest["pairs"])
+
+    def pair(self, key: str) -> PairData:
+        if key not in self._cache:
+            self._cache[key] = PairData.load(self.root / self.manifest["pairs"][key]["file"])
+        return self._cache[key]
+
+    def views(self, asset_name: str) -> np.ndarray:
+        """(V, P, 3) partial views of the asset in its own frame (the ground: a table patch)."""
+        return self.clouds[asset_name]
+
+    def stats(self) -> dict:
+        pairs = {key: entry["counts"] for key, entry in sorted(self.manifest["pairs"].items())}
+        total = {"stable": sum(c["stable"] for c in pairs.values()),
+                 "unstable": sum(c["unstable"] for c in pairs.values())}
+        return {"split": self.split, "num_pairs": len(pairs), "pairs": pairs, "total": total}
