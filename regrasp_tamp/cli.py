@@ -169,6 +169,19 @@ def cmd_check_placement(args) -> int:
     return 0
 
 
+def cmd_train(args) -> int:
+    from regrasp_tamp.placement.train import TrainConfig, train
+
+    defaults = {"proposal": 8, "classifier": 32}
+    config = TrainConfig(steps=args.steps, minutes=args.minutes, batch=args.batch or defaults[args.kind],
+                         seed=args.seed, threads=args.threads, checkpoint_every=args.checkpoint_every)
+    out = args.out or f"models/{args.kind}.pt"
+    info = train(args.kind, args.data, out, config, test_data=args.test_data)
+    print(f"trained {args.kind}: {info['steps']} steps in {info['wall_time_s'] / 60:.1f} min -> {out}; "
+          f"held-out {info['metrics']}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="regrasp", description="Regrasp planning by learning to place, on Drake.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -205,6 +218,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--randomise", type=int, metavar="SEED", help="randomise the dynamics with this seed")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_check_placement)
+
+    p = sub.add_parser("train", help="train the proposal generator or the stability classifier")
+    p.add_argument("kind", choices=("proposal", "classifier"))
+    p.add_argument("--data", required=True, metavar="DIR", help="training dataset (regrasp datagen --split train)")
+    p.add_argument("--test-data", metavar="DIR", help="held-out dataset for the model card's metrics")
+    p.add_argument("--out", help="weights file (default models/KIND.pt; checkpoint and card beside it)")
+    p.add_argument("--steps", type=int, default=20000)
+    p.add_argument("--minutes", type=float, default=120.0, help="wall-time budget (default 120)")
+    p.add_argument("--batch", type=int, help="batch size (default 8 proposal, 32 classifier)")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--checkpoint-every", type=int, default=200)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=cmd_train)
 
     p = sub.add_parser("demo", help="run the main job on the default scene and write an HTML replay")
     p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")

@@ -226,6 +226,8 @@ def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: in
         if shard.exists() and key in manifest["pairs"]:
             continue
         todo.append((o, s, seed, config, shard))
+    # Interleave categories, so that a partly generated split is already a fair sample of it.
+    todo = [todo[i] for i in np.random.default_rng(seed).permutation(len(todo))]
     bar = tqdm(total=len(pairs), initial=len(pairs) - len(todo), desc=f"datagen {split}", unit="pair",
                disable=not progress)
     def record(key: str, counts: dict) -> None:

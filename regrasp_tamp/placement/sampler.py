@@ -1,0 +1,118 @@
+"""The placement sampler: the stream of stable placements that the planner pulls from.
+
+    sampler = PlacementSampler.load()
+    out = sampler.sample(object_points_W, support_points_W, num_samples=128, threshold=0.8, seed=0)
+    out.poses   # (K, 4, 4) world-frame transforms: out.poses[k] @ p places an observed object point p
+    out.scores  # (K,) classifier scores, best first
+
+Every sampler (learned or a baseline) has this `sample` signature and returns `PlacementSamples`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from regrasp_tamp.placement.cem import CEMConfig, cem_refine
+from regrasp_tamp.placement.geometry import cloud_centre, resample, transform_points, translation
+from regrasp_tamp.placement.networks import ProposalNet, StabilityClassifier, classifier_input
+
+MIN_OBJECT_POINTS = 32
+MIN_SUPPORT_POINTS = 64
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+
+
+@dataclass(frozen=True, eq=False)
+class PlacementSamples:
+    """Kept placements (score above the threshold, best first) and every candidate scored."""
+
+    poses: np.ndarray  # (K, 4, 4) world frame
+    scores: np.ndarray  # (K,)
+    all_poses: np.ndarray = field(repr=False)  # (R, 4, 4)
+    all_scores: np.ndarray = field(repr=False)  # (R,)
+    timings_s: dict = field(default_factory=dict)
+
+
+def check_cloud(points, what: str, min_points: int) -> np.ndarray:
+    """An (N, 3) finite float array with at least `min_points` points, or a ValueError saying why."""
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ValueError(f"{what}: expected an (N, 3) array, got shape {points.shape}")
+    if len(points) < min_points:
+        raise ValueError(f"{what}: has {len(points)} points, needs at least {min_points}")
+    bad = ~np.isfinite(points).all(axis=1)
+    if bad.any():
+        raise ValueError(f"{what}: {int(bad.sum())} of {len(points)} points are NaN or infinite")
+    return points
+
+
+def keep(all_T: np.ndarray, all_s: np.ndarray, threshold: float, timings: dict) -> PlacementSamples:
+    order = np.argsort(-all_s, kind="stable")
+    kept = order[all_s[order] > threshold]
+    return PlacementSamples(all_T[kept], all_s[kept], all_T, all_s, timings)
+
+
+class PlacementSampler:
+    """Proposal generator + stability classifier + CEM (paper, Section 4.2)."""
+
+    def __init__(self, proposal: ProposalNet, classifier: StabilityClassifier, cem: CEMConfig | None = None):
+        self.proposal, self.classifier, self.cem = proposal.eval(), classifier.eval(), cem or CEMConfig()
+
+    @classmethod
+    def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None) -> PlacementSampler:
+        """The shipped weights (`models/proposal.pt`, `models/classifier.pt`)."""
+        from regrasp_tamp.placement.train import load_model
+
+        directory = Path(directory)
+        for name in ("proposal.pt", "classifier.pt"):
+            if not (directory / name).is_file():
+                raise FileNotFoundError(f"{directory / name} is missing: train it with `regrasp train`")
+        proposal, _ = load_model(directory / "proposal.pt")
+        classifier, _ = load_model(directory / "classifier.pt")
+        return cls(proposal, classifier, cem)
+
+    def with_cem(self, cem: CEMConfig) -> PlacementSampler:
+        return PlacementSampler(self.proposal, self.classifier, cem)
+
+    @torch.no_grad()
+    def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
+               seed: int = 0) -> PlacementSamples:
+        obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
+        sup = check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS)
+        if num_samples < 1:
+            raise ValueError(f"num_samples must be positive, got {num_samples}")
+        rng = np.random.default_rng(seed)
+        generator = torch.Generator().manual_seed(seed)
+        timings = {}
+        start = time.perf_counter()
+        c_o, c_s = cloud_centre(obj), cloud_centre(sup)
+        pc, cc = self.proposal.config, self.classifier.config
+        as_tensor = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))
+        obj_g = as_tensor(resample(obj, pc.num_points, rng) - c_o).unsqueeze(0)
+        sup_g = as_tensor(resample(sup, pc.num_points, rng) - c_s).unsqueeze(0)
+        noise = torch.randn(1, num_samples, pc.noise_dim, generator=generator)
+        noise[:, 0] = 0.0  # the first proposal is the generator's mode (z = 0)
+        T = self.proposal(obj_g, sup_g, noise)[0]
+        timings["proposal"] = time.perf_counter() - start
+
+        start = time.perf_counter()
+        obj_c = as_tensor(resample(obj, cc.num_object_points, rng) - c_o)
+        sup_c = as_tensor(resample(sup, cc.num_support_points, rng) - c_s)
+
+        def score(poses: torch.Tensor) -> torch.Tensor:
+            n = poses.shape[0]
+            xyz, mask = classifier_input(obj_c.expand(n, -1, -1), sup_c.expand(n, -1, -1), poses)
+            return self.classifier.score(xyz, mask)
+
+        scores = score(T)
+        timings["classify"] = time.perf_counter() - start
+        start = time.perf_counter()
+        centres = transform_points(T, obj_c.unsqueeze(0).expand(len(T), -1, -1)).mean(dim=1)
+        T, scores = cem_refine(score, T, scores, centres, self.cem, generator)
+        timings["cem"] = time.perf_counter() - start
+        all_T = translation(c_s)[None] @ T.double().numpy() @ translation(-c_o)[None]
+        return keep(all_T, scores.double().numpy(), threshold, timings)

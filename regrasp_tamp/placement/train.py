@@ -1,0 +1,196 @@
+"""Training of the proposal generator and the stability classifier, with checkpoints and resume.
+
+    regrasp train proposal|classifier --data data/train --test-data data/test --out models/NAME.pt
+
+A run stops after `--steps` optimiser steps or `--minutes` of wall time, whichever comes first;
+it checkpoints every `--checkpoint-every` steps beside the output (NAME.ckpt) and resumes from it.
+The output holds the weights and the network config; NAME.md is its model card.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from regrasp_tamp.placement.batches import Augmentation, BatchMaker
+from regrasp_tamp.placement.data import PlacementDataset
+from regrasp_tamp.placement.networks import (
+    ClassifierConfig,
+    ProposalConfig,
+    ProposalNet,
+    StabilityClassifier,
+    classifier_loss,
+    matching_loss,
+)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    steps: int = 20000
+    minutes: float = 120.0
+    batch: int = 8
+    learning_rate: float = 1e-3
+    lr_decay: float = 0.9
+    lr_decay_every: int = 1000
+    checkpoint_every: int = 200
+    seed: int = 0
+    threads: int = 1
+    proposals: int = 32  # generator: predictions per sample in the matching loss
+
+
+def _paths(out: Path) -> tuple[Path, Path]:
+    return out.with_suffix(".ckpt"), out.with_suffix(".md")
+
+
+def build(kind: str, config: dict | None = None):
+    if kind == "proposal":
+        return ProposalNet(ProposalConfig(**_tuples(config or {})))
+    if kind == "classifier":
+        return StabilityClassifier(ClassifierConfig(**_tuples(config or {})))
+    raise ValueError(f"unknown model kind '{kind}' (use proposal or classifier)")
+
+
+def _tuples(config: dict) -> dict:
+    return {k: tuple(tuple(x) if isinstance(x, list) else x for x in v) if isinstance(v, list) else v
+            for k, v in config.items()}
+
+
+def save_model(model, kind: str, path: Path, extra: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    torch.save({"kind": kind, "config": asdict(model.config), "state_dict": model.state_dict(), **extra}, tmp)
+    tmp.replace(path)
+
+
+def load_model(path: str | Path):
+    blob = torch.load(path, map_location="cpu", weights_only=False)
+    model = build(blob["kind"], blob["config"])
+    model.load_state_dict(blob["state_dict"])
+    model.eval()
+    return model, blob
+
+
+def _step(kind: str, model, batches: BatchMaker, tc: TrainConfig) -> dict[str, float]:
+    if kind == "proposal":
+        c = model.config
+        obj, sup, truth, pts = batches.generator_batch(tc.batch, c.num_points)
+        noise = torch.randn(tc.batch, tc.proposals, c.noise_dim)
+        loss = matching_loss(model(obj, sup, noise), truth, pts)
+        return {"total": loss}
+    c = model.config
+    xyz, mask, stable, contact, target, group = batches.classifier_batch(
+        tc.batch, c.num_object_points, c.num_support_points)
+    return classifier_loss(model(xyz, mask), stable, contact, xyz, target, group, c.loss_weights)
+
+
+@torch.no_grad()
+def evaluate(kind: str, model, dataset: PlacementDataset, batches: int = 20, batch: int = 16, seed: int = 1) -> dict:
+    """Held-out metrics: generator matching loss (and its square root, an RMS point distance in m);
+    classifier balanced accuracy at 0.5."""
+    model.eval()
+    maker = BatchMaker(dataset, seed=seed, augmentation=Augmentation(point_noise_m=0.0))
+    if kind == "proposal":
+        c = model.config
+        losses = []
+        for _ in range(batches):
+            obj, sup, truth, pts = maker.generator_batch(batch, c.num_points)
+            losses.append(float(matching_loss(model(obj, sup, torch.randn(batch, 32, c.noise_dim)), truth, pts)))
+        return {"test_matching_loss": round(float(np.mean(losses)), 6),
+                "test_rms_point_distance_m": round(float(np.sqrt(np.mean(losses) / 2)), 4)}
+    c = model.config
+    correct = {True: [], False: []}
+    for _ in range(batches):
+        xyz, mask, stable, *_ = maker.classifier_batch(batch, c.num_object_points, c.num_support_points)
+        predicted = model.score(xyz, mask) > 0.5
+        for s, p in zip(stable.tolist(), predicted.tolist()):
+            correct[s].append(s == p)
+    return {"test_accuracy_stable": round(float(np.mean(correct[True])), 4),
+            "test_accuracy_unstable": round(float(np.mean(correct[False])), 4),
+            "test_balanced_accuracy": round(float((np.mean(correct[True]) + np.mean(correct[False])) / 2), 4)}
+
+
+def train(kind: str, data: str | Path, out: str | Path, config: TrainConfig = TrainConfig(),
+          model_config: dict | None = None, test_data: str | Path | None = None) -> dict:
+    """Train (or resume) one network; write the weights, a checkpoint and the model card."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ckpt_path, card_path = _paths(out)
+    torch.manual_seed(config.seed)
+    torch.set_num_threads(config.threads)
+    dataset = PlacementDataset(data)
+    model = build(kind, model_config)
+    optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
+    scheduler = torch.optim.lr_scheduler.StepLR(optimiser, config.lr_decay_every, gamma=config.lr_decay)
+    state = {"step": 0, "wall_s": 0.0, "history": []}
+    if ckpt_path.exists():
+        blob = torch.load(ckpt_path, map_location="cpu", weights_only=False)
+        model.load_state_dict(blob["state_dict"])
+        optimiser.load_state_dict(blob["optimiser"])
+        scheduler.load_state_dict(blob["scheduler"])
+        state = blob["state"]
+        torch.set_rng_state(blob["torch_rng"])
+    batches = BatchMaker(dataset, seed=config.seed + state["step"])
+    model.train()
+    start, running = time.time(), []
+    bar = tqdm(total=config.steps, initial=state["step"], desc=f"train {kind}", unit="step")
+    while state["step"] < config.steps and state["wall_s"] + time.time() - start < config.minutes * 60:
+        losses = _step(kind, model, batches, config)
+        optimiser.zero_grad()
+        losses["total"].backward()
+        optimiser.step()
+        scheduler.step()
+        state["step"] += 1
+        running.append({k: float(v) for k, v in losses.items()})
+        bar.update()
+        if state["step"] % config.checkpoint_every == 0 or state["step"] >= config.steps:
+            mean = {k: round(float(np.mean([r[k] for r in running])), 6) for k in running[0]}
+            state["history"].append({"step": state["step"], **mean})
+            bar.set_postfix(loss=mean["total"])
+            running = []
+            batches.refresh(PlacementDataset(data))  # pairs written since by a datagen run beside us
+            wall = state["wall_s"] + time.time() - start
+            torch.save({"state_dict": model.state_dict(), "optimiser": optimiser.state_dict(),
+                        "scheduler": scheduler.state_dict(), "torch_rng": torch.get_rng_state(),
+                        "state": {**state, "wall_s": wall}}, ckpt_path.with_suffix(".ckpt.tmp"))
+            ckpt_path.with_suffix(".ckpt.tmp").replace(ckpt_path)
+    bar.close()
+    state["wall_s"] += time.time() - start
+    metrics = evaluate(kind, model, PlacementDataset(test_data)) if test_data else {}
+    info = {"kind": kind, "steps": state["step"], "wall_time_s": round(state["wall_s"], 1),
+            "train_config": asdict(config), "train_data": str(data), "test_data": str(test_data),
+            "train_pairs": len(dataset.pairs), "train_samples_seen": state["step"] * config.batch,
+            "parameters": sum(p.numel() for p in model.parameters()), "metrics": metrics,
+            "final_train_loss": state["history"][-1] if state["history"] else None}
+    save_model(model, kind, out, {"info": info})
+    card_path.write_text(_model_card(info, asdict(model.config)))
+    return info
+
+
+def _model_card(info: dict, model_config: dict) -> str:
+    return f"""# Model card: {info['kind']} network of the learned placement sampler
+
+- Architecture: {'PointNet++ proposal generator (two encoders + noise MLP + pose head)'
+                 if info['kind'] == 'proposal' else
+                 'joint PointNet++ stability classifier (stable, contact and per-point offset heads)'}
+- Parameters: {info['parameters']:,}
+- Training data: `{info['train_data']}` ({info['train_pairs']} pairs with stable poses), generated by
+  `regrasp datagen --split train` (PyBullet-labelled; see docs/dataset.md)
+- Optimiser steps: {info['steps']} x batch {info['train_config']['batch']} = {info['train_samples_seen']} samples
+- Wall time: {info['wall_time_s'] / 60:.1f} min on this 2-core CPU ({info['train_config']['threads']} thread)
+- Held-out metrics on `{info['test_data']}` (test split instances never seen in training):
+  `{json.dumps(info['metrics'])}`
+- Final training loss: `{json.dumps(info['final_train_loss'])}`
+- Reproduce: `regrasp train {info['kind']} --data {info['train_data']} --test-data {info['test_data']} --steps \
+{info['train_config']['steps']} --minutes {info['train_config']['minutes']}` (seed {info['train_config']['seed']})
+
+Network config:
+```json
+{json.dumps(model_config, indent=1)}
+```
+"""
