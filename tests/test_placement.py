@@ -1,0 +1,141 @@
+"""The learned placement sampler: networks, loss, CEM, API and the shipped weights."""
+
+import numpy as np
+import pytest
+import torch
+
+from regrasp_tamp.placement import HeuristicSampler, PlacementSampler, RandomSampler
+from regrasp_tamp.placement.cem import CEMConfig, cem_refine
+from regrasp_tamp.placement.geometry import axis_angle_to_matrix, pose_6d_to_matrix
+from regrasp_tamp.placement.networks import (
+    ClassifierConfig,
+    ProposalConfig,
+    ProposalNet,
+    StabilityClassifier,
+    classifier_input,
+    matching_loss,
+)
+from regrasp_tamp.placement.pointnet2 import ball_query, farthest_point_sample
+from regrasp_tamp.placement.sampler import MODELS_DIR
+
+SMALL_PROPOSAL = ProposalConfig(num_points=128, centroids=(32, 8))
+SMALL_CLASSIFIER = ClassifierConfig(num_object_points=64, num_support_points=64, centroids=(16, 8))
+
+
+def clouds(seed=0):
+    rng = np.random.default_rng(seed)
+    obj = rng.normal(0, 0.02, (300, 3)) + [0.3, 0.2, 0.05]
+    sup = np.concatenate([rng.uniform(-0.1, 0.1, (500, 2)), np.zeros((500, 1))], axis=1) + [0.5, 0, 0]
+    return obj, sup
+
+
+@pytest.fixture(scope="module")
+def small_sampler():
+    torch.manual_seed(0)
+    return PlacementSampler(ProposalNet(SMALL_PROPOSAL), StabilityClassifier(SMALL_CLASSIFIER),
+                            CEMConfig(population=4, elites=2, iterations=2, refine_top_k=4))
+
+
+def test_farthest_point_sampling_spreads_and_ball_query_stays_in_radius():
+    xyz = torch.rand(2, 200, 3)
+    idx = farthest_point_sample(xyz, 16)
+    assert idx.shape == (2, 16) and all(len(set(row.tolist())) == 16 for row in idx)
+    centres = torch.gather(xyz, 1, idx.unsqueeze(-1).expand(-1, -1, 3))
+    nbr = ball_query(xyz, centres, 0.2, 8)
+    grouped = torch.gather(xyz, 1, nbr.reshape(2, -1, 1).expand(-1, -1, 3)).reshape(2, 16, 8, 3)
+    assert torch.all((grouped - centres.unsqueeze(2)).norm(dim=-1) <= 0.2 + 1e-6)
+
+
+def test_network_shapes():
+    gen = ProposalNet(SMALL_PROPOSAL).eval()
+    T = gen(torch.randn(3, 128, 3) * 0.05, torch.randn(3, 128, 3) * 0.1, torch.randn(3, 5, 3))
+    assert T.shape == (3, 5, 4, 4)
+    R = T[..., :3, :3]
+    assert torch.allclose(R @ R.transpose(-1, -2), torch.eye(3).expand_as(R), atol=1e-5)
+    clf = StabilityClassifier(SMALL_CLASSIFIER)
+    xyz, mask = classifier_input(torch.randn(3, 64, 3) * 0.05, torch.randn(3, 64, 3) * 0.1, T[:, 0])
+    assert xyz.shape == (3, 128, 3) and mask.shape == (3, 128, 1) and mask[:, :64].all() and not mask[:, 64:].any()
+    out = clf(xyz, mask)
+    assert out["stable"].shape == (3,) and out["contact"].shape == (3,) and out["offsets"].shape == (3, 128, 3)
+
+
+def test_matching_loss_is_zero_for_identical_sets_and_positive_otherwise():
+    torch.manual_seed(0)
+    T = pose_6d_to_matrix(torch.randn(2, 6, 6) * 0.3)
+    points = torch.randn(2, 50, 3) * 0.05
+    assert matching_loss(T, T, points).item() == pytest.approx(0.0, abs=1e-10)
+    assert matching_loss(T, T[:, torch.randperm(6)], points).item() == pytest.approx(0.0, abs=1e-10)
+    shifted = T.clone()
+    shifted[..., :3, 3] += 0.01
+    assert matching_loss(T, shifted, points).item() == pytest.approx(2 * 0.01 ** 2 * 3, rel=1e-4)
+
+
+def test_axis_angle_matches_scipy():
+    from scipy.spatial.transform import Rotation
+
+    v = np.random.default_rng(0).normal(size=(10, 3))
+    R = axis_angle_to_matrix(torch.tensor(v)).numpy()
+    np.testing.assert_allclose(R, Rotation.from_rotvec(v).as_matrix(), atol=1e-9)
+
+
+def test_cem_never_lowers_a_score():
+    torch.manual_seed(0)
+    T = pose_6d_to_matrix(torch.randn(10, 6) * 0.1)
+    target = torch.tensor([0.0, 0.0, 0.05])
+    score = lambda poses: torch.exp(-((poses[:, :3, 3] - target) ** 2).sum(-1) / 0.001)
+    initial = score(T)
+    refined_T, refined = cem_refine(score, T, initial, T[:, :3, 3], CEMConfig(refine_top_k=None),
+                                    torch.Generator().manual_seed(0))
+    assert torch.all(refined >= initial)
+    assert torch.allclose(refined, score(refined_T))
+    assert refined.mean() > initial.mean()
+
+
+def test_sampler_is_deterministic_under_a_seed(small_sampler):
+    obj, sup = clouds()
+    a = small_sampler.sample(obj, sup, num_samples=16, threshold=0.0, seed=3)
+    b = small_sampler.sample(obj, sup, num_samples=16, threshold=0.0, seed=3)
+    np.testing.assert_array_equal(a.poses, b.poses)
+    np.testing.assert_array_equal(a.scores, b.scores)
+    assert a.poses.shape == (16, 4, 4) and np.all(np.diff(a.scores) <= 0)
+    c = small_sampler.sample(obj, sup, num_samples=16, threshold=0.0, seed=4)
+    assert not np.allclose(a.all_poses, c.all_poses)
+
+
+def test_sampler_threshold_keeps_only_high_scores(small_sampler):
+    obj, sup = clouds()
+    out = small_sampler.sample(obj, sup, num_samples=16, threshold=0.5, seed=0)
+    assert np.all(out.scores > 0.5) and len(out.all_scores) == 16
+    assert len(out.poses) == int((out.all_scores > 0.5).sum())
+
+
+@pytest.mark.parametrize("sampler", [RandomSampler(), HeuristicSampler()])
+@pytest.mark.parametrize("bad, message", [
+    (lambda o, s: (np.zeros((0, 3)), s), "object cloud: has 0 points"),
+    (lambda o, s: (np.where(np.arange(len(o))[:, None] == 0, np.nan, o), s), "NaN"),
+    (lambda o, s: (o[:, :2], s), "expected an \\(N, 3\\) array"),
+    (lambda o, s: (o, s[:10]), "support cloud: has 10 points"),
+])
+def test_bad_clouds_are_refused(sampler, bad, message, small_sampler):
+    obj, sup = bad(*clouds())
+    for s in (sampler, small_sampler):
+        with pytest.raises(ValueError, match=message):
+            s.sample(obj, sup)
+
+
+def test_baselines_place_in_the_world_frame():
+    obj, sup = clouds()
+    out = RandomSampler().sample(obj, sup, num_samples=32, seed=0)
+    placed = np.einsum("kij,nj->kni", out.poses[:, :3, :3], obj) + out.poses[:, None, :3, 3]
+    centres = placed.mean(axis=1)
+    assert np.all(np.abs(centres[:, :2] - sup[:, :2].mean(axis=0)) <= 0.05 + 1e-9)
+    assert np.all(centres[:, 2] >= sup[:, 2].max() - 1e-9)
+
+
+@pytest.mark.skipif(not (MODELS_DIR / "proposal.pt").exists(), reason="no shipped weights in models/")
+def test_shipped_weights_load_and_sample():
+    sampler = PlacementSampler.load()
+    obj, sup = clouds()
+    out = sampler.sample(obj, sup, num_samples=8, threshold=0.0, seed=0)
+    assert out.all_poses.shape == (8, 4, 4) and np.all((out.all_scores >= 0) & (out.all_scores <= 1))
+    assert (MODELS_DIR / "proposal.md").exists() and (MODELS_DIR / "classifier.md").exists()
