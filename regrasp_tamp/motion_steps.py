@@ -1,0 +1,87 @@
+"""Turn certified grasping and placement operations into time-parameterised pick and place steps.
+
+A pick: transit (empty hand, open) to the pre-grasp, straight approach, close, straight lift.
+A place: transfer (object in hand) to the pre-place, straight descent, open, straight retreat.
+The straight segments were checked densely when the operations were certified; transit and
+transfer come from the motion planner, which re-checks every trajectory densely before use.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from regrasp_tamp.collision import CollisionWorld, HeldObject
+from regrasp_tamp.motion import MotionConfig, plan_motion, time_parameterize
+from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
+from regrasp_tamp.plan import Node, Step, Trajectory
+from regrasp_tamp.scene import Grasp
+
+FINGER_TIME_S = 0.6
+
+
+def _hold(q: np.ndarray, opening_from: float, opening_to: float) -> Trajectory:
+    """The arm still at q while the fingers move from one opening to another."""
+    return Trajectory(np.array([0.0, FINGER_TIME_S]), np.stack([q, q]), np.array([opening_from, opening_to]))
+
+
+class MotionSteps:
+    def __init__(self, world: CollisionWorld, checker: OperationChecker, timer, time_limit_s: float):
+        self.world, self.checker, self.timer = world, checker, timer
+        self.config = MotionConfig(planning_time_s=time_limit_s)
+        self.failures: list[str] = []
+
+    def _free(self, q_a: np.ndarray, q_b: np.ndarray, opening: float) -> Trajectory | None:
+        """A planned, densely re-checked motion in the world's current state."""
+        with self.timer.time("motion"):
+            result = plan_motion(self.world, q_a, q_b, self.config)
+        if not result.success:
+            self.failures.append(result.message)
+            return None
+        return self._sampled(result.trajectory, opening)
+
+    def _line(self, qs: list[np.ndarray], opening: float) -> Trajectory:
+        """Timing of a straight joint segment that the operation checks already certified."""
+        with self.timer.time("motion"):
+            trajectory = time_parameterize(np.array(qs), self.config, smooth=False)
+        if trajectory is None:  # Toppra failed on a plain segment: fall back to a slow constant speed
+            qs = np.array(qs)
+            duration = max(0.5, float(np.abs(qs[-1] - qs[0]).max()) / (0.25 * self.config.velocity_limit_rad_s))
+            return Trajectory(np.array([0.0, duration]), qs[[0, -1]], np.full(2, opening))
+        return self._sampled(trajectory, opening)
+
+    @staticmethod
+    def _sampled(trajectory, opening: float, dt: float = 0.05) -> Trajectory:
+        """Sample a Drake trajectory of arm positions at `dt` (and its end)."""
+        t0, t1 = trajectory.start_time(), trajectory.end_time()
+        times = np.unique(np.append(np.arange(t0, t1, dt), t1))
+        q = np.array([trajectory.value(t).ravel() for t in times])
+        return Trajectory(times - t0, q, np.full(len(times), opening))
+
+    def pick_step(self, q_from: np.ndarray, op: GraspOperation, poses: dict[str, np.ndarray]) -> Step | None:
+        world = self.world
+        with world.scoped():
+            world.set_held(None)
+            world.set_arrangement(poses)
+            world.set_gripper_opening(op.approach_opening_m)
+            transit = self._free(q_from, op.q_pregrasp, op.approach_opening_m)
+            if transit is None:
+                return None
+            approach = self._line([op.q_pregrasp, op.q_grasp], op.approach_opening_m)
+        close = _hold(op.q_grasp, op.approach_opening_m, op.grasp.width)
+        lift = self._line([op.q_grasp, op.q_lift], op.grasp.width)
+        return Step("pick", op.object_name, op.grasp, op.X_WO, Trajectory.concatenate([transit, approach, close, lift]))
+
+    def place_step(self, q_from: np.ndarray, op: PlaceOperation, grasp: Grasp, parent: Node,
+                   support: str) -> Step | None:
+        world = self.world
+        with world.scoped():
+            world.set_arrangement({n: X for n, X in parent.poses.items() if n != op.object_name})
+            world.set_held(HeldObject(op.object_name, grasp))
+            transfer = self._free(q_from, op.q_preplace, grasp.width)
+            if transfer is None:
+                return None
+        descent = self._line([op.q_preplace, op.q_place], grasp.width)
+        release = _hold(op.q_place, grasp.width, op.release_opening_m)
+        retreat = self._line([op.q_place, op.q_retreat], op.release_opening_m)
+        return Step("place", op.object_name, grasp, op.X_WO,
+                    Trajectory.concatenate([transfer, descent, release, retreat]), support)

@@ -1,0 +1,150 @@
+"""The planner's vocabulary: placements, graph nodes, trajectories, steps and plans (value types).
+
+Frames: X_WO is an object's pose in the world W; q are the six UR5 joint angles (rad).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from regrasp_tamp.scene import Grasp
+
+TABLE = "table"
+
+
+@dataclass(frozen=True, eq=False)
+class Placement:
+    """A stable pose X_WO of `object_name` on `support` (an object's name or "table")."""
+
+    object_name: str
+    support: str
+    X_WO: np.ndarray = field(repr=False)
+    score: float
+
+
+@dataclass(frozen=True, eq=False)
+class Node:
+    """A regrasp-graph node: the resting pose of every object not in the hand.
+
+    Only the start node may hold an object (`held`, with its grasp)."""
+
+    id: int
+    poses: dict[str, np.ndarray] = field(repr=False)
+    parent: int | None
+    depth: int
+    held: str | None = None
+    held_grasp: Grasp | None = None
+    supports: dict[str, str] = field(default_factory=dict)  # object name -> what it rests on
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """A time-parameterised arm motion: joint angles q (N, 6) at `times` (N,), and the finger
+    opening (N,) in metres (the gripper closes or opens between knots)."""
+
+    times: np.ndarray
+    q: np.ndarray
+    opening: np.ndarray
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1] - self.times[0]) if len(self.times) else 0.0
+
+    def to_dict(self) -> dict:
+        return {"times": np.round(self.times, 5).tolist(), "q": np.round(self.q, 6).tolist(),
+                "opening": np.round(self.opening, 5).tolist()}
+
+    @staticmethod
+    def from_dict(d: dict) -> Trajectory:
+        return Trajectory(np.asarray(d["times"], float), np.asarray(d["q"], float).reshape(-1, 6),
+                          np.asarray(d["opening"], float))
+
+    @staticmethod
+    def concatenate(parts: list[Trajectory]) -> Trajectory:
+        times, qs, openings, offset = [], [], [], 0.0
+        for i, part in enumerate(parts):
+            skip = 1 if i > 0 else 0  # each part starts where the previous one ended
+            times.append(part.times[skip:] - part.times[0] + offset)
+            qs.append(part.q[skip:])
+            openings.append(part.opening[skip:])
+            offset = times[-1][-1] if len(times[-1]) else offset
+        return Trajectory(np.concatenate(times), np.concatenate(qs), np.concatenate(openings))
+
+
+@dataclass(frozen=True, eq=False)
+class Step:
+    """One operation: `pick` (grasp `object_name` resting at X_WO) or `place` (put it down at X_WO)."""
+
+    kind: str
+    object_name: str
+    grasp: Grasp
+    X_WO: np.ndarray = field(repr=False)
+    trajectory: Trajectory = field(repr=False)
+    support: str = ""
+
+    def describe(self) -> str:
+        if self.kind == "pick":
+            return f"pick {self.object_name}"
+        return f"place {self.object_name} on {self.support}" if self.support else f"place {self.object_name}"
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "object": self.object_name, "support": self.support,
+                "grasp": self.grasp.to_yaml_dict(), "X_WO": np.round(self.X_WO, 6).tolist(),
+                "trajectory": self.trajectory.to_dict()}
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """The planner's answer: steps that end with the target held in the target grasp, or a reason."""
+
+    scene: str
+    success: bool
+    steps: tuple[Step, ...] = ()
+    reason: str = ""
+    timings_s: dict = field(default_factory=dict)
+    graph: dict = field(default_factory=dict)
+    search: str = "best_first"
+    sampler: str = ""
+
+    @property
+    def num_steps(self) -> int:
+        return len(self.steps)
+
+    @property
+    def num_placements(self) -> int:
+        """Intermediate placements: how many times an object was put down."""
+        return sum(step.kind == "place" for step in self.steps)
+
+    def summary_lines(self) -> list[str]:
+        if not self.success:
+            return [f"no plan for '{self.scene}': {self.reason}"]
+        lines = [f"plan for '{self.scene}': {len(self.steps)} steps "
+                 f"({self.num_placements} placements), {self.timings_s.get('total', 0.0):.1f} s"]
+        for i, step in enumerate(self.steps, start=1):
+            lines.append(f"  {i}/{len(self.steps)} {step.describe()} ({step.trajectory.duration:.1f} s motion)")
+        return lines
+
+    def to_dict(self) -> dict:
+        return {"scene": self.scene, "success": self.success, "reason": self.reason, "search": self.search,
+                "sampler": self.sampler, "num_steps": self.num_steps, "num_placements": self.num_placements,
+                "timings_s": {k: round(v, 4) for k, v in self.timings_s.items()}, "graph": self.graph,
+                "steps": [s.to_dict() for s in self.steps]}
+
+    def to_json(self, path: str | Path | None = None) -> str:
+        text = json.dumps(self.to_dict(), indent=1)
+        if path is not None:
+            Path(path).parent.mkdir(parents=True, exist_ok=True)
+            Path(path).write_text(text + "\n")
+        return text
+
+    @staticmethod
+    def from_dict(d: dict) -> Plan:
+        steps = tuple(Step(s["kind"], s["object"], Grasp(*(np.asarray(s["grasp"][k], float) for k in "pqd")),
+                           np.asarray(s["X_WO"], float), Trajectory.from_dict(s["trajectory"]), s["support"])
+                      for s in d["steps"])
+        return Plan(d["scene"], d["success"], steps, d["reason"], d["timings_s"], d["graph"], d["search"],
+                    d["sampler"])

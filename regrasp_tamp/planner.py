@@ -1,0 +1,352 @@
+"""The regrasp-graph TAMP planner (paper, Section 4.1): `solve_regrasp(scene)`.
+
+Nodes are arrangements (the stable pose of every object); an edge moves exactly one object by a
+valid grasping operation followed by a valid placement operation. Placements come lazily from a
+placement sampler applied with every other object, or a free patch of the table, as the support;
+grasps from the grasp stream; IK and collision certify operations as edges are generated, and
+arm motions are planned only for the edges of a candidate plan (an edge whose motion fails is
+dropped, with its subtree, and the search goes on).
+
+Search: `best_first` (default) pops nodes by the number of pick-and-place steps so far, the
+target's moves first at each depth, so the first plan found has the fewest steps the streams
+allow; `dfs` is the paper's depth-first search.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.collision import CollisionWorld, HeldObject
+from regrasp_tamp.grasping import grasps_match
+from regrasp_tamp.motion_steps import MotionSteps
+from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
+from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
+from regrasp_tamp.scene import Grasp, Scene
+from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
+
+TARGET_GRASP_SURFACE_TOL_M = 0.006
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    search: str = "best_first"  # or "dfs"
+    max_depth: int = 3  # pick-and-place edges before the final pick
+    num_samples: int = 32  # placement proposals per (object, support) query
+    threshold: float = 0.8
+    placements_per_support: int = 6
+    grasps_per_edge: int = 24  # grasp candidates screened for one edge
+    table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
+    motion_time_limit_s: float = 5.0
+
+
+@dataclass(frozen=True, eq=False)
+class Edge:
+    parent: int
+    child: int
+    object_name: str
+    placement: Placement
+    pick: GraspOperation | None  # None: the object starts in the hand
+    place: PlaceOperation
+
+
+class _Search:
+    """One planning query's graph, streams and bookkeeping."""
+
+    def __init__(self, scene: Scene, sampler, config: PlannerConfig, seed: int, deadline: float,
+                 timer: StageTimer, clouds_W: dict, observed: dict):
+        self.scene, self.config, self.deadline, self.timer = scene, config, deadline, timer
+        self.world = CollisionWorld(scene)
+        self.checker = OperationChecker(self.world)
+        self.motion = MotionSteps(self.world, self.checker, timer, config.motion_time_limit_s)
+        self.placements = PlacementStream(sampler, clouds_W, observed, timer, config.num_samples,
+                                          config.threshold, seed)
+        self.grasps = GraspStream(clouds_W, observed, timer)
+        self.nodes: dict[int, Node] = {}
+        self.edges: dict[int, Edge] = {}  # child id -> the edge that made it
+        self.dead: set[int] = set()
+        self.goal_ops: dict[int, GraspOperation] = {}
+        self.expanded = 0
+        self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
+        self.target = scene.target_object
+
+    # ---- nodes ------------------------------------------------------------------------------
+
+    def add_node(self, poses, parent, depth, held=None, held_grasp=None, supports=None) -> Node:
+        node = Node(len(self.nodes), dict(poses), parent, depth, held, held_grasp, dict(supports or {}))
+        self.nodes[node.id] = node
+        return node
+
+    def set_world(self, node: Node) -> None:
+        self.world.set_held(HeldObject(node.held, node.held_grasp) if node.held else None)
+        self.world.set_arrangement(node.poses)
+
+    def is_alive(self, node: Node) -> bool:
+        while node is not None:
+            if node.id in self.dead:
+                return False
+            node = self.nodes.get(node.parent) if node.parent is not None else None
+        return True
+
+    def goal_operation(self, node: Node) -> GraspOperation | None:
+        """The target grasp as a valid grasping operation at this node, if it is one."""
+        if node.held is not None or self.target not in node.poses:
+            return None
+        with self.timer.time("edges"):
+            self.set_world(node)
+            X_WO = node.poses[self.target]
+            if self.checker.screen_grasp(self.target, self.scene.target_grasp, X_WO) is not None:
+                return None
+            op = self.checker.check_grasp(self.target, self.scene.target_grasp, X_WO=X_WO)
+        return op if op.success else None
+
+    # ---- edges ------------------------------------------------------------------------------
+
+    def supports_for(self, node: Node, mover: str) -> Iterator[tuple[str, np.ndarray]]:
+        """(support name, support cloud in W) for placing `mover`: other resting objects, then free table."""
+        others = {n: X for n, X in node.poses.items() if n != mover}
+        for name, X in sorted(others.items(), key=lambda item: item[0] == self.target):
+            if node.supports.get(name) == mover:
+                continue
+            yield name, self.placements.cloud_at(name, X)
+        spots = free_table_spots(others, self.radius, np.array(self.config.table_spots_xy))
+        for k, xy in enumerate(spots):
+            yield f"{TABLE}@{k}", table_patch(xy, float(self.scene.X_WT[2, 3]), seed=k)
+
+    def movers(self, node: Node, target_only: bool) -> list[str]:
+        """Objects that may move next: the held one, else any object nothing rests on."""
+        if node.held is not None:
+            return [node.held] if (node.held == self.target) == target_only else []
+        resting = [n for n in node.poses if n not in node.supports.values()]
+        if target_only:
+            return [self.target] if self.target in resting else []
+        return sorted(n for n in resting if n != self.target)
+
+    def children(self, node: Node, target_only: bool) -> Iterator[Node]:
+        if node.depth >= self.config.max_depth:
+            return
+        for mover in self.movers(node, target_only):
+            X_now = self.world_pose(node, mover)
+            for support, cloud in self.supports_for(node, mover):
+                if time.perf_counter() > self.deadline:
+                    return
+                candidates = self.placements.placements(mover, X_now, support, cloud)
+                for placement in candidates[: self.config.placements_per_support]:
+                    edge = self.make_edge(node, mover, placement)
+                    if edge is None:
+                        continue
+                    poses = dict(node.poses)
+                    poses[mover] = placement.X_WO
+                    supports = dict(node.supports)
+                    supports[mover] = support.split("@")[0]
+                    with self.timer.time("nodes"):
+                        child = self.add_node(poses, node.id, node.depth + 1, supports=supports)
+                    self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
+                    yield child
+
+    def world_pose(self, node: Node, name: str) -> np.ndarray:
+        """Where `name` is at this node (the held object: in the hand at the start configuration)."""
+        return self.placements.observed[name] if node.held == name else node.poses[name]
+
+    def make_edge(self, node: Node, mover: str, placement: Placement):
+        """A valid (pick, place) pair moving `mover` to `placement`, or None."""
+        with self.timer.time("edges"):
+            self.set_world(node)
+            if node.held == mover:
+                place = self.checker.check_place(mover, node.held_grasp, placement.X_WO)
+                return (None, place) if place.success else None
+            X_from = node.poses[mover]
+            for candidate in self.grasps.candidates(mover)[: self.config.grasps_per_edge]:
+                grasp = candidate.grasp
+                if self.checker.screen_grasp(mover, grasp, X_from) is not None:
+                    continue
+                if self.checker.screen_grasp(mover, grasp, placement.X_WO) is not None:
+                    continue
+                pick = self.checker.check_grasp(mover, grasp, X_WO=X_from)
+                if not pick.success:
+                    continue
+                self.set_world(node)
+                place = self.checker.check_place(mover, pick.grasp, placement.X_WO, q_ref=pick.q_lift)
+                if place.success:
+                    return pick, place
+        return None
+
+    # ---- plans ------------------------------------------------------------------------------
+
+    def path_to(self, node: Node) -> list[Node]:
+        path = [node]
+        while path[-1].parent is not None:
+            path.append(self.nodes[path[-1].parent])
+        return path[::-1]
+
+    def realise(self, goal: Node, goal_op: GraspOperation) -> list[Step] | None:
+        """Plan the arm motions of the path to `goal`; None (and the failed edge dropped) if one fails."""
+        path = self.path_to(goal)
+        q = np.asarray(self.scene.q0, float)
+        steps: list[Step] = []
+        for parent, child in zip(path[:-1], path[1:]):
+            edge = self.edges[child.id]
+            self.set_world(parent)
+            if edge.pick is not None:
+                step = self.motion.pick_step(q, edge.pick, parent.poses)
+                if step is None:
+                    self.dead.add(child.id)
+                    return None
+                steps.append(step)
+                q = edge.pick.q_lift
+            grasp = edge.pick.grasp if edge.pick is not None else parent.held_grasp
+            step = self.motion.place_step(q, edge.place, grasp, parent, edge.placement.support.split("@")[0])
+            if step is None:
+                self.dead.add(child.id)
+                return None
+            steps.append(step)
+            q = edge.place.q_retreat
+        self.set_world(goal)
+        final = self.motion.pick_step(q, goal_op, goal.poses)
+        if final is None:
+            self.dead.add(goal.id)
+            return None
+        steps.append(final)
+        return steps
+
+
+def _check_target(scene: Scene) -> str | None:
+    """Why the target grasp can never be achieved by this gripper, or None."""
+    from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
+    from regrasp_tamp.operations import OperationConfig
+
+    grasp = scene.target_grasp
+    limit = GRIPPER_MAX_OPENING_M - 2 * OperationConfig().finger_clearance_m
+    if grasp.width > limit:
+        return (f"target grasp infeasible for the gripper: its contact points are {grasp.width * 1000:.1f} mm "
+                f"apart, the gripper opens to {limit * 1000:.0f} mm")
+    mesh = get_asset(scene.object(scene.target_object).asset).mesh
+    import trimesh
+
+    _, distance, _ = trimesh.proximity.closest_point(mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
+    if distance.max() > TARGET_GRASP_SURFACE_TOL_M:
+        return (f"target grasp infeasible: a contact point lies {distance.max() * 1000:.1f} mm from the surface of "
+                f"'{scene.target_object}'")
+    return None
+
+
+def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed: int = 0,
+                  config: PlannerConfig | None = None, clouds_W: dict[str, np.ndarray] | None = None) -> Plan:
+    """Plan pick-and-place steps that end with the scene's target held in the target grasp.
+
+    `sampler`: any placement sampler with `sample(object_points, support_points, ...)` (default:
+    the learned `PlacementSampler.load()`). `clouds_W`: the objects' observed partial clouds in
+    W at their scene poses (default: rendered from the scene's cameras).
+    Planning failures are returned as a `Plan` with `success=False` and a reason.
+    """
+    config = config or PlannerConfig()
+    if config.search not in ("best_first", "dfs"):
+        raise ValueError(f"unknown search '{config.search}' (best_first or dfs)")
+    start = time.perf_counter()
+    deadline = start + time_limit
+    timer = StageTimer()
+    sampler_name = type(sampler).__name__ if sampler is not None else "PlacementSampler"
+
+    def result(success: bool, steps=(), reason: str = "", graph: dict | None = None) -> Plan:
+        timer.seconds["total"] = time.perf_counter() - start
+        return Plan(scene.name, success, tuple(steps), reason, dict(timer.seconds), graph or {}, config.search,
+                    sampler_name)
+
+    held = scene.held_object
+    if held is not None and held.name == scene.target_object and grasps_match(held.grasp, scene.target_grasp):
+        return result(True, reason="the target is already held in the target grasp")
+    reason = _check_target(scene)
+    if reason:
+        return result(False, reason=reason)
+    if sampler is None:
+        from regrasp_tamp.placement import PlacementSampler
+
+        sampler = PlacementSampler.load()
+    with timer.time("perception"):
+        observed, clouds_W = _observe(scene, clouds_W)
+    search = _Search(scene, sampler, config, seed, deadline, timer, clouds_W, observed)
+    poses = {name: X for name, X in observed.items() if held is None or name != held.name}
+    root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
+                           {name: TABLE for name in poses})
+
+    counter = itertools.count()
+    frontier: list = []
+
+    def push(node: Node, target_only: bool) -> None:
+        key = node.depth + (0.0 if target_only else 0.5)
+        if config.search == "dfs":
+            key = -node.depth - (0.5 if target_only else 0.0)
+        heapq.heappush(frontier, (key, next(counter), node.id, target_only))
+
+    generators: dict[tuple[int, bool], Iterator[Node]] = {}
+
+    def enqueue(node: Node) -> None:
+        for target_only in (True, False):
+            generators[(node.id, target_only)] = search.children(node, target_only)
+            push(node, target_only)
+
+    root_goal = search.goal_operation(root)
+    if root_goal is not None:
+        steps = search.realise(root, root_goal)
+        if steps is not None:
+            return result(True, steps, graph=_graph(search))
+    enqueue(root)
+    failures = 0
+    while frontier and time.perf_counter() < deadline:
+        with timer.time("search"):
+            _, _, node_id, target_only = heapq.heappop(frontier)
+            node = search.nodes[node_id]
+        if not search.is_alive(node):
+            continue
+        child = next(generators[(node_id, target_only)], None)
+        if child is None:
+            continue
+        push(node, target_only)
+        search.expanded += 1
+        goal_op = search.goal_operation(child)
+        if goal_op is not None:
+            steps = search.realise(child, goal_op)
+            if steps is not None:
+                return result(True, steps, graph=_graph(search))
+            failures += 1
+        enqueue(child)
+    graph = _graph(search)
+    if time.perf_counter() >= deadline:
+        why = f"no plan found within the time limit of {time_limit:.0f} s"
+    else:
+        why = f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements reaches the target grasp"
+    if failures:
+        why += f" ({failures} candidate plans failed in motion planning)"
+    return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)
+
+
+def _graph(search: _Search) -> dict:
+    return {"nodes": len(search.nodes), "edges": len(search.edges), "expanded": search.expanded,
+            "placement_queries": search.placements.calls, "dropped_edges": len(search.dead)}
+
+
+def _observe(scene: Scene, clouds_W: dict | None) -> tuple[dict, dict]:
+    """Each object's pose X_WO in the scene (held ones: in the hand) and its partial cloud in W."""
+    from regrasp_tamp.perception import observe_objects
+    from regrasp_tamp.station import build_station
+
+    station = build_station(scene)
+    context = station.diagram.CreateDefaultContext()
+    plant_context = station.plant.GetMyContextFromRoot(context)
+    observed = {name: station.plant.EvalBodyPoseInWorld(plant_context, station.object_body(name)).GetAsMatrix4()
+                for name in station.objects}
+    if clouds_W is None:
+        clouds_W = observe_objects(station, context)
+    empty = [name for name, c in clouds_W.items() if len(c) < 32]
+    if empty:
+        raise ValueError(f"scene '{scene.name}': the cameras see too little of {empty} to plan with")
+    return observed, clouds_W
+
+
+__all__ = ["Edge", "Grasp", "PlannerConfig", "solve_regrasp"]

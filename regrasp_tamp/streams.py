@@ -1,0 +1,115 @@
+"""Lazy streams the regrasp planner pulls from: placements (any sampler), grasps, and clouds.
+
+Each stream computes on first request and caches, so a placement of an object on a support at
+a given pose is sampled once however often the search comes back to it.
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from collections import defaultdict
+from dataclasses import dataclass
+
+import numpy as np
+
+from regrasp_tamp.grasp_synthesis import GraspCandidate, synthesize_grasps
+from regrasp_tamp.plan import TABLE, Placement
+
+TABLE_PATCH_M = 0.4  # the ground patch the placement networks were trained with
+TABLE_PATCH_POINTS = 1024
+
+
+class StageTimer:
+    """Wall time per planner stage, accumulated."""
+
+    def __init__(self):
+        self.seconds: dict[str, float] = defaultdict(float)
+
+    def time(self, stage: str):
+        timer = self
+
+        class _Scope:
+            def __enter__(self):
+                self.start = time.perf_counter()
+
+            def __exit__(self, *exc):
+                timer.seconds[stage] += time.perf_counter() - self.start
+
+        return _Scope()
+
+
+def table_patch(centre_xy: np.ndarray, z: float = 0.0, seed: int = 0) -> np.ndarray:
+    """A table-top cloud: a square patch of points at height z around `centre_xy` (W)."""
+    rng = np.random.default_rng([seed, 11])
+    xy = rng.uniform(-TABLE_PATCH_M / 2, TABLE_PATCH_M / 2, (TABLE_PATCH_POINTS, 2)) + centre_xy
+    return np.concatenate([xy, np.full((TABLE_PATCH_POINTS, 1), z)], axis=1)
+
+
+def moved_cloud(points_W: np.ndarray, X_WO_from: np.ndarray, X_WO_to: np.ndarray) -> np.ndarray:
+    """An object's cloud observed at X_WO_from, carried with the object to X_WO_to."""
+    X = X_WO_to @ np.linalg.inv(X_WO_from)
+    return points_W @ X[:3, :3].T + X[:3, 3]
+
+
+@dataclass(frozen=True)
+class PlacementKey:
+    object_name: str
+    support: str
+    support_pose_hash: int
+
+
+class PlacementStream:
+    """Stable placements of an object on a support (another object at its pose, or a table patch),
+    proposed by `sampler` from the partial clouds, best score first."""
+
+    def __init__(self, sampler, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray],
+                 timer: StageTimer, num_samples: int = 32, threshold: float = 0.8, seed: int = 0):
+        self.sampler, self.clouds_W, self.observed = sampler, clouds_W, observed_X_WO
+        self.timer, self.num_samples, self.threshold, self.seed = timer, num_samples, threshold, seed
+        self._cache: dict[PlacementKey, list[Placement]] = {}
+        self.calls = 0
+
+    def cloud_at(self, name: str, X_WO: np.ndarray) -> np.ndarray:
+        return moved_cloud(self.clouds_W[name], self.observed[name], X_WO)
+
+    def placements(self, object_name: str, X_WO_now: np.ndarray, support: str,
+                   support_cloud_W: np.ndarray) -> list[Placement]:
+        """Placements of `object_name` (now at X_WO_now) on `support` whose cloud is given (W)."""
+        key = PlacementKey(object_name, support, zlib.crc32(np.round(support_cloud_W[:8], 4).tobytes()))
+        if key not in self._cache:
+            with self.timer.time("placement_sampling"):
+                object_cloud = self.cloud_at(object_name, X_WO_now)
+                out = self.sampler.sample(object_cloud, support_cloud_W, num_samples=self.num_samples,
+                                          threshold=self.threshold, seed=self.seed + self.calls)
+            self.calls += 1
+            self._cache[key] = [Placement(object_name, support, T @ X_WO_now, float(s))
+                                for T, s in zip(out.poses, out.scores)]
+        return self._cache[key]
+
+
+class GraspStream:
+    """Ranked grasp candidates of each object (object frame), synthesised once from its cloud."""
+
+    def __init__(self, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray], timer: StageTimer):
+        self.clouds_W, self.observed, self.timer = clouds_W, observed_X_WO, timer
+        self._cache: dict[str, tuple[GraspCandidate, ...]] = {}
+
+    def candidates(self, name: str) -> tuple[GraspCandidate, ...]:
+        if name not in self._cache:
+            with self.timer.time("grasps"):
+                self._cache[name] = synthesize_grasps(self.clouds_W[name], self.observed[name]).candidates
+        return self._cache[name]
+
+
+def free_table_spots(poses: dict[str, np.ndarray], extents: dict[str, float], candidates_xy: np.ndarray,
+                     clearance_m: float = 0.06) -> list[np.ndarray]:
+    """Candidate table spots (xy) farther than their clearance from every resting object."""
+    free = []
+    for xy in candidates_xy:
+        if all(np.linalg.norm(X[:2, 3] - xy) > extents[name] + clearance_m for name, X in poses.items()):
+            free.append(np.asarray(xy, float))
+    return free
+
+
+__all__ = ["TABLE", "GraspStream", "PlacementStream", "StageTimer", "free_table_spots", "moved_cloud", "table_patch"]
