@@ -182,6 +182,130 @@ def cmd_train(args) -> int:
     return 0
 
 
+def cmd_solve(args) -> int:
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.planner import PlannerConfig, solve_regrasp
+    from regrasp_tamp.scene import Scene
+
+    scene = Scene.from_yaml(args.scene)
+    plan = solve_regrasp(scene, sampler=make_sampler(args.sampler), time_limit=args.time_limit, seed=args.seed,
+                         config=PlannerConfig(search=args.search))
+    for line in plan.summary_lines():
+        print(line)
+    if args.json:
+        plan.to_json(args.json)
+        print(f"wrote {args.json}", file=sys.stderr)
+    if args.html and plan.success:
+        from regrasp_tamp.playback import record_plan
+        from regrasp_tamp.visualization import export_html, start_meshcat
+
+        meshcat = start_meshcat(args.port)
+        duration = record_plan(plan, scene, meshcat)
+        print(f"wrote {export_html(meshcat, args.html)} ({duration:.1f} s animation)", file=sys.stderr)
+    return 0 if plan.success else 1
+
+
+def cmd_bench(args) -> int:
+    from regrasp_tamp.benchmark import run_regrasp_benchmark
+    from regrasp_tamp.placement import SAMPLERS
+
+    methods = tuple(m.strip() for m in args.methods.split(","))
+    unknown = [m for m in methods if m not in SAMPLERS]
+    if unknown:
+        raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
+    result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute)
+    if args.json:
+        _print_json(result, args.json)
+    for method, s in result["summary"].items():
+        executed = f", executed {s['executed_success_rate']:.0%}" if "executed_success_rate" in s else ""
+        print(f"{method:10s} success {s['success_rate']:.0%}{executed}, median {s['median_time_s']:.1f} s, "
+              f"mean {s['mean_steps']:.1f} steps ({result['scenes']} scenes)")
+    return 0
+
+
+def cmd_eval(args) -> int:
+    from regrasp_tamp.placement_eval import evaluate_placement
+
+    methods = [m.strip() for m in args.methods.split(",")]
+    result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
+                                point_noise_m=args.point_noise_mm / 1000.0)
+    if args.json:
+        _print_json(result, args.json)
+    print(f"{'method':20s} accuracy diversity kept  time/sample()")
+    for method, s in result["summary"].items():
+        print(f"{method:20s} {s['accuracy']:8.3f} {s['diversity']:9.1f} {s['kept']:5.1f} "
+              f"{s['median_sample_time_s']:8.3f} s")
+    return 0
+
+
+def cmd_grasps(args) -> int:
+    """Grasps of one object: synthesised from its partial cloud, checked (IK, collisions) in the scene."""
+    import dataclasses
+
+    import numpy as np
+    from pydrake.geometry import Rgba
+
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.grasp_synthesis import GraspSynthesisConfig, synthesize_grasps
+    from regrasp_tamp.operations import OperationChecker
+    from regrasp_tamp.perception import PerceptionConfig, observe_objects
+    from regrasp_tamp.scene import Scene, default_cameras
+    from regrasp_tamp.station import build_station
+    from regrasp_tamp.visualization import export_html, show_gripper, show_point_cloud, start_meshcat
+
+    scene = Scene.from_yaml(args.scene)
+    names = [o.name for o in scene.objects]
+    if args.object not in names:
+        raise ValueError(f"no object '{args.object}' in scene '{scene.name}' (objects: {', '.join(names)})")
+    if scene.held_object is not None:
+        raise ValueError(f"the gripper holds '{scene.held_object.name}': grasps are listed for an empty hand")
+    obj = scene.object(args.object)
+    # Grasping wants denser clouds than placement: the cameras render at `camera_scale` x resolution.
+    cameras = tuple(dataclasses.replace(c, width=c.width * args.camera_scale, height=c.height * args.camera_scale)
+                    for c in (scene.cameras or default_cameras()))
+    meshcat = start_meshcat(None) if args.html else None
+    station = build_station(dataclasses.replace(scene, cameras=cameras), meshcat=meshcat)
+    context = station.diagram.CreateDefaultContext()
+    cloud = observe_objects(station, context, PerceptionConfig(num_points=args.points))[args.object]
+    if len(cloud) < 20:
+        raise ValueError(f"the cameras see only {len(cloud)} points of '{args.object}'")
+    synthesis = synthesize_grasps(cloud, obj.X_WO, viewpoints_W=[c.X_WC[:3, 3] for c in cameras],
+                                  config=GraspSynthesisConfig(friction_coefficient=args.friction))
+    checker = OperationChecker(CollisionWorld(scene))
+    search = checker.valid_grasps(args.object, synthesis.candidates, max_valid=args.max)
+    rounded = lambda v: [round(float(x), 6) for x in np.ravel(v)]  # noqa: E731
+    grasps = [{"grasp": {"p": rounded(op.grasp.p_Op), "q": rounded(op.grasp.p_Oq), "d": rounded(op.grasp.d_O)},
+               "width_m": round(op.grasp.width, 6), "X_WG": [rounded(row) for row in op.X_WG],
+               "q_pregrasp": rounded(op.q_pregrasp), "q_grasp": rounded(op.q_grasp), "q_lift": rounded(op.q_lift)}
+              for op in search.operations]
+    summary = {"scene": scene.name, "object": args.object, "asset": obj.asset, "cloud_points": len(cloud),
+               "friction_coefficient": args.friction,
+               "synthesis": {"time_s": round(synthesis.time_s, 4), "contact_pairs": synthesis.num_pairs,
+                             "candidates": len(synthesis.candidates),
+                             "rejected_by_cloud": synthesis.num_rejected_by_cloud},
+               "check": {"checked": search.num_checked, "valid": len(grasps), "time_s": round(search.time_s, 3),
+                         "failures": search.failures},
+               "grasps": grasps}
+    if meshcat is not None:
+        show_point_cloud(meshcat, "grasps/cloud", cloud, Rgba(0.1, 0.4, 1.0, 1.0), point_size=0.002)
+        for i, op in enumerate(search.operations):
+            show_gripper(meshcat, f"grasps/{i:02d}", op.X_WG, op.approach_opening_m,
+                         Rgba(0.1, 0.8, 0.2, 1.0) if i == 0 else Rgba(0.9, 0.6, 0.1, 0.35))
+        if search.operations:  # the arm at the best grasp
+            plant = station.plant
+            plant.SetPositions(plant.GetMyMutableContextFromRoot(context), station.arm, search.operations[0].q_grasp)
+        station.diagram.ForcedPublish(context)
+        print(f"wrote {export_html(meshcat, args.html)}", file=sys.stderr)
+    if args.json:
+        _print_json(summary)
+    else:
+        print(f"{args.object} ({obj.asset}): {len(cloud)} cloud points, {len(synthesis.candidates)} candidates in "
+              f"{synthesis.time_s:.2f} s, {len(grasps)} valid of {search.num_checked} checked {search.failures}")
+        for i, g in enumerate(grasps):
+            print(f"  {i:2d} width {g['width_m'] * 1000:5.1f} mm  p {g['grasp']['p']}  d {g['grasp']['d']}")
+    return 0 if grasps else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="regrasp", description="Regrasp planning by learning to place, on Drake.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -232,11 +356,55 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_train)
 
+    p = sub.add_parser("solve", help="plan a regrasp for a scene")
+    p.add_argument("scene", help="scene YAML")
+    p.add_argument("--json", metavar="PLAN.json", help="write the plan as JSON")
+    p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan")
+    p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned",
+                   help="placement sampler (default learned)")
+    p.add_argument("--search", choices=("best_first", "dfs"), default="best_first")
+    p.add_argument("--time-limit", type=float, default=60.0, help="planning time limit in seconds (default 60)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
+    p.set_defaults(func=cmd_solve)
+
+    p = sub.add_parser("bench", help="benchmarks: `bench regrasp` plans the held-out benchmark scenes")
+    p.add_argument("which", choices=("regrasp",))
+    p.add_argument("--scenes", type=int, default=30, help="the first N benchmark scenes (default 30)")
+    p.add_argument("--methods", default="learned,random", help="samplers, comma-separated (default learned,random)")
+    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--execute", action="store_true", help="also execute every plan in simulation")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
+    p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("eval", help="evaluations: `eval placement` scores samplers on held-out pairs")
+    p.add_argument("which", choices=("placement",))
+    p.add_argument("--split", choices=("train", "test"), default="test")
+    p.add_argument("--data", metavar="DIR", help="dataset folder (default data/SPLIT)")
+    p.add_argument("--methods", default="learned,random,heuristic,analytic",
+                   help="comma-separated: learned, learned-no-cem, learned-paper-cem, random, heuristic, analytic")
+    p.add_argument("--limit", type=int, metavar="N", help="only the first N pairs")
+    p.add_argument("--point-noise-mm", type=float, default=0.0, help="Gaussian noise on both clouds (mm)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT")
+    p.set_defaults(func=cmd_eval)
+
     p = sub.add_parser("demo", help="run the main job on the default scene and write an HTML replay")
     p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
     p.add_argument("--html", default="out/demo.html", help="where to write the replay (default out/demo.html)")
     p.add_argument("--port", type=int, default=7000, help="MeshCat port (default 7000)")
     p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
+    p.add_argument("scene", help="scene YAML")
+    p.add_argument("--object", required=True, help="scene object name")
+    p.add_argument("--json", action="store_true", help="print the grasps as JSON")
+    p.add_argument("--html", metavar="OUT", help="write a MeshCat view of the grasps as HTML")
+    p.add_argument("--max", type=int, default=10, help="stop after this many valid grasps (default 10)")
+    p.add_argument("--friction", type=float, default=0.5, help="friction coefficient (default 0.5)")
+    p.add_argument("--points", type=int, default=4096, help="cloud size after downsampling (default 4096)")
+    p.add_argument("--camera-scale", type=int, default=2, help="camera resolution factor (default 2)")
+    p.set_defaults(func=cmd_grasps)
     return parser
 
 

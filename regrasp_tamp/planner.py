@@ -320,7 +320,8 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     if time.perf_counter() >= deadline:
         why = f"no plan found within the time limit of {time_limit:.0f} s"
     else:
-        why = f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements reaches the target grasp"
+        why = (f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements "
+               "reaches the target grasp")
     if failures:
         why += f" ({failures} candidate plans failed in motion planning)"
     return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)

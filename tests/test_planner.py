@@ -1,0 +1,85 @@
+"""The regrasp planner: empty plans, the teaser, fast failures, plan structure and JSON."""
+
+import json
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from regrasp_tamp.grasping import grasps_match
+from regrasp_tamp.placement import HeuristicSampler
+from regrasp_tamp.plan import Plan
+from regrasp_tamp.planner import solve_regrasp
+from regrasp_tamp.scene import Scene
+
+
+def _scene_with(teaser_path, tmp_path, mutate) -> Scene:
+    data = yaml.safe_load(teaser_path.read_text())
+    mutate(data)
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return Scene.from_yaml(path)
+
+
+def test_already_satisfied_target_gives_an_empty_plan(teaser_path, tmp_path):
+    scene = _scene_with(teaser_path, tmp_path, lambda d: d["target"].update(grasp=d["objects"][0]["grasp"]))
+    plan = solve_regrasp(scene, sampler=HeuristicSampler())
+    assert plan.success and plan.steps == () and "already held" in plan.reason
+
+
+def test_target_grasp_wider_than_the_gripper_fails_fast(teaser_path, tmp_path):
+    wide = {"p": [0.0, -0.05, 0.01], "q": [0.0, 0.05, 0.01], "d": [0.0, 0.0, 1.0]}
+    scene = _scene_with(teaser_path, tmp_path, lambda d: d["target"].update(grasp=wide))
+    start = time.perf_counter()
+    plan = solve_regrasp(scene, sampler=HeuristicSampler())
+    assert not plan.success and "infeasible for the gripper" in plan.reason and "100.0 mm" in plan.reason
+    assert time.perf_counter() - start < 2.0
+
+
+def test_target_grasp_off_the_object_fails_with_reason(teaser_path, tmp_path):
+    off = {"p": [0.3, -0.01, 0.01], "q": [0.3, 0.01, 0.01], "d": [0.0, 0.0, 1.0]}
+    plan = solve_regrasp(_scene_with(teaser_path, tmp_path, lambda d: d["target"].update(grasp=off)),
+                         sampler=HeuristicSampler())
+    assert not plan.success and "from the surface" in plan.reason
+
+
+@pytest.fixture(scope="module")
+def teaser_plan(teaser_path):
+    scene = Scene.from_yaml(teaser_path)
+    return scene, solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)
+
+
+def test_teaser_needs_an_intermediate_placement(teaser_plan):
+    scene, plan = teaser_plan
+    assert plan.success, plan.reason
+    assert plan.num_placements >= 1
+    kinds = [s.kind for s in plan.steps]
+    assert kinds[0] == "place" and kinds[-1] == "pick"  # the spoon starts in the hand
+    assert all(a != b for a, b in zip(kinds[:-1], kinds[1:]))  # pick and place alternate
+    last = plan.steps[-1]
+    assert last.object_name == "spoon" and grasps_match(last.grasp, scene.target_grasp)
+    assert set(plan.timings_s) >= {"placement_sampling", "grasps", "edges", "motion", "total"}
+    assert plan.graph["nodes"] >= 2
+
+
+def test_trajectories_are_continuous_and_within_limits(teaser_plan):
+    _, plan = teaser_plan
+    q_prev = None
+    for step in plan.steps:
+        traj = step.trajectory
+        assert np.all(np.diff(traj.times) > 0)
+        velocity = np.abs(np.diff(traj.q, axis=0)) / np.diff(traj.times)[:, None]
+        assert velocity.max() <= np.pi + 1e-6  # the UR5's joint speed limit
+        if q_prev is not None:
+            np.testing.assert_allclose(traj.q[0], q_prev, atol=1e-6)  # each step starts where the last ended
+        q_prev = traj.q[-1]
+
+
+def test_plan_round_trips_through_json(teaser_plan, tmp_path):
+    _, plan = teaser_plan
+    plan.to_json(tmp_path / "plan.json")
+    again = Plan.from_dict(json.loads((tmp_path / "plan.json").read_text()))
+    assert again.success and [s.kind for s in again.steps] == [s.kind for s in plan.steps]
+    np.testing.assert_allclose(again.steps[0].X_WO, plan.steps[0].X_WO, atol=1e-6)
+    np.testing.assert_allclose(again.steps[-1].trajectory.q, plan.steps[-1].trajectory.q, atol=1e-6)
