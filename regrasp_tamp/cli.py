@@ -89,26 +89,46 @@ def cmd_scene(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    """The main job on the default scene (until the planner lands: load, perceive, show)."""
+    """The main job on the default scene: perceive, sample placements, plan, execute, replay."""
     from regrasp_tamp.perception import observe_objects
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.planner import solve_regrasp
+    from regrasp_tamp.playback import record_plan
     from regrasp_tamp.scene import Scene
     from regrasp_tamp.station import build_station
     from regrasp_tamp.visualization import export_html, show_point_clouds, start_meshcat
 
     scene = Scene.from_yaml(args.scene)
-    print(f"[1/3] building the station for scene '{scene.name}' ({args.scene})")
+    print(f"[1/5] scene '{scene.name}' ({args.scene}): target {scene.target_object}")
     meshcat = start_meshcat(args.port)
     station = build_station(scene, meshcat=meshcat)
     context = station.diagram.CreateDefaultContext()
-    print(f"[2/3] rendering {len(station.camera_specs)} RGB-D cameras and segmenting point clouds")
     clouds = observe_objects(station, context)
-    for name, points in clouds.items():
-        print(f"      {name}: {len(points)} points")
+    print(f"[2/5] {len(station.camera_specs)} RGB-D cameras: "
+          + ", ".join(f"{name} {len(points)} points" for name, points in clouds.items()))
     station.diagram.ForcedPublish(context)
     show_point_clouds(meshcat, clouds)
-    path = export_html(meshcat, args.html)
-    print(f"[3/3] wrote the MeshCat replay to {path}")
-    return 0
+    print(f"[3/5] planning with the {args.sampler} placement sampler (time limit {args.time_limit:.0f} s)")
+    plan = solve_regrasp(scene, sampler=make_sampler(args.sampler), time_limit=args.time_limit, seed=args.seed,
+                         clouds_W=clouds)
+    for line in plan.summary_lines():
+        print("      " + line)
+    if not plan.success:
+        return 1
+    plan.to_json(Path(args.html).with_suffix(".plan.json"))
+    status = 0
+    if args.execute:
+        from regrasp_tamp.execution import execute
+
+        print("[4/5] executing the plan in Drake's physics simulation")
+        execution = execute(plan, scene, seed=args.seed)
+        print(f"      {'success' if execution.success else 'failure'}: {execution.reason}")
+        status = 0 if execution.success else 1
+    else:
+        print("[4/5] execution skipped (--no-execute)")
+    duration = record_plan(plan, scene, meshcat)
+    print(f"[5/5] wrote the MeshCat replay ({duration:.1f} s) to {export_html(meshcat, args.html)}")
+    return status
 
 
 def cmd_datagen(args) -> int:
@@ -394,6 +414,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
     p.add_argument("--html", default="out/demo.html", help="where to write the replay (default out/demo.html)")
     p.add_argument("--port", type=int, default=7000, help="MeshCat port (default 7000)")
+    p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned")
+    p.add_argument("--time-limit", type=float, default=120.0)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--no-execute", dest="execute", action="store_false", help="plan and replay only")
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
     p.add_argument("scene", help="scene YAML")

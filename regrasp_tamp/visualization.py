@@ -46,3 +46,28 @@ def export_html(meshcat: Meshcat, path: str | Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(meshcat.StaticHtml())
     return path
+
+
+def show_gripper(meshcat: Meshcat, path: str, X_WG: np.ndarray, opening_m: float, rgba: Rgba) -> None:
+    """Boxes of the gripper's palm and fingers with its grasp frame G at X_WG (4x4), fingers opening_m apart."""
+    from pydrake.geometry import Box
+    from pydrake.math import RigidTransform
+
+    from regrasp_tamp.grasp_synthesis import GripperGeometry
+
+    g = GripperGeometry()
+    finger_z = 0.5 * (g.finger_z_range_m[0] + g.finger_z_range_m[1])
+    finger_h = g.finger_z_range_m[1] - g.finger_z_range_m[0]
+    palm_z = 0.5 * (g.palm_z_range_m[0] + g.palm_z_range_m[1])
+    palm_h = g.palm_z_range_m[1] - g.palm_z_range_m[0]
+    boxes = {
+        "palm": (Box(g.palm_size_m[0], g.palm_size_m[1], palm_h), [0.0, 0.0, palm_z]),
+        "left_finger": (Box(g.finger_thickness_m, g.finger_width_m, finger_h),
+                        [-(opening_m + g.finger_thickness_m) / 2, 0.0, finger_z]),
+        "right_finger": (Box(g.finger_thickness_m, g.finger_width_m, finger_h),
+                         [(opening_m + g.finger_thickness_m) / 2, 0.0, finger_z]),
+    }
+    for name, (box, p_GB) in boxes.items():
+        meshcat.SetObject(f"{path}/{name}", box, rgba)
+        meshcat.SetTransform(f"{path}/{name}", RigidTransform(p_GB))
+    meshcat.SetTransform(path, RigidTransform(np.asarray(X_WG, dtype=float)))
