@@ -1,0 +1,118 @@
+"""Simulated execution (`regrasp_tamp.execution`): real plans run on the Drake station, held by friction.
+
+Two real plans: the teaser's (heuristic sampler) and a one-step pick of a spoon resting with its
+handle over the edge of a box (a pose it really rests in: taken from a Drake settle of the scene).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from regrasp_tamp.execution import Execution, execute
+from regrasp_tamp.placement import HeuristicSampler
+from regrasp_tamp.plan import Plan, Trajectory
+from regrasp_tamp.planner import solve_regrasp
+from regrasp_tamp.scene import Scene
+from regrasp_tamp.visualization import export_html
+
+# spoon_05 at rest on box_01, tipped 10 deg onto the box's edge, its handle over the edge.
+BOX_SCENE = {
+    "name": "pick_from_box",
+    "objects": [
+        {"name": "spoon", "asset": "spoon_05",
+         "X_WO": {"translation": [0.52156, 0.1, 0.04802], "rpy_deg": [0.005, 10.169, 0.012]}},
+        {"name": "box", "asset": "box_01", "X_WO": {"translation": [0.45, 0.1, 0.0], "rpy_deg": [0.0, 0.0, 0.0]}},
+    ],
+    "target": {"object": "spoon",
+               "grasp": {"p": [0.06, -0.0048, 0.020], "q": [0.06, 0.0048, 0.020], "d": [0.0, 0.0, -1.0]}},
+}
+
+
+@pytest.fixture(scope="module")
+def teaser(teaser_path) -> tuple[Scene, Plan]:
+    scene = Scene.from_yaml(teaser_path)
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120, seed=0)
+    assert plan.success, plan.reason
+    return scene, plan
+
+
+@pytest.fixture(scope="module")
+def teaser_execution(teaser) -> Execution:
+    scene, plan = teaser
+    return execute(plan, scene)
+
+
+@pytest.fixture(scope="module")
+def box_pick() -> tuple[Scene, Plan]:
+    scene = Scene.from_dict(BOX_SCENE)
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=60, seed=0)
+    assert plan.success and [s.kind for s in plan.steps] == ["pick"], plan.summary_lines()
+    return scene, plan
+
+
+def _without_closing(plan: Plan, index: int) -> Plan:
+    """The plan with step `index` (0-based) tampered: the gripper stays fully open throughout."""
+    steps = list(plan.steps)
+    traj = steps[index].trajectory
+    opened = Trajectory(traj.times, traj.q, np.full_like(traj.opening, traj.opening.max()))
+    steps[index] = dataclasses.replace(steps[index], trajectory=opened)
+    return dataclasses.replace(plan, steps=tuple(steps[:index + 1]))
+
+
+def test_teaser_plan_executes_or_fails_with_a_reason(teaser, teaser_execution):
+    scene, plan = teaser
+    execution = teaser_execution
+    assert execution.steps and execution.steps[0].index == 1
+    assert execution.wall_time_s < 60.0 and execution.sim_time_s > 0.0
+    if execution.success:
+        assert execution.reason == "" and len(execution.steps) == len(plan.steps)
+        assert execution.grasp_position_error_m <= 0.005 and execution.grasp_angle_error_deg <= 5.0
+    else:  # the physics disagrees with the plan somewhere: say where, naming the object
+        failed = [r for r in execution.steps if not r.success]
+        assert failed and failed[0].reason == execution.reason
+        assert any(o.name in execution.reason for o in scene.objects), execution.reason
+
+
+def test_held_spoon_is_carried_by_friction(teaser, teaser_execution):
+    """Step 1 places the spoon the teaser starts with in the hand: it must stay put in the fingers
+    over the whole transfer and descent (no weld: only the squeeze of the fingers holds it)."""
+    scene, plan = teaser
+    first = teaser_execution.steps[0]
+    assert plan.steps[0].kind == "place" and first.object_name == "spoon"
+    assert first.in_hand and first.slip_m < 0.005 and first.slip_deg < 3.0
+    # Carried from ~0.3 m above the table to (near) its placement, and let go of: the fingers opened.
+    assert first.position_error_m < 0.1 and first.X_WO_actual[2, 3] < 0.15 and first.opening_m > 0.08
+
+
+def test_spoon_dropped_when_the_hand_opens_during_transfer(teaser):
+    scene, plan = teaser
+    execution = execute(_without_closing(plan, 0), scene)
+    assert not execution.success
+    assert "spoon" in execution.reason and "step 1" in execution.reason, execution.reason
+    assert not execution.steps[0].in_hand
+
+
+def test_pick_lifts_the_spoon_by_friction_and_reaches_the_target_grasp(box_pick, tmp_path):
+    from pydrake.geometry import Meshcat
+
+    scene, plan = box_pick
+    meshcat = Meshcat()
+    execution = execute(plan, scene, meshcat=meshcat)
+    assert execution.success, execution.reason
+    (pick,) = execution.steps
+    assert pick.in_hand and pick.slip_m < 0.003
+    assert pick.rise_m == pytest.approx(pick.hand_rise_m, abs=0.003) and pick.hand_rise_m > 0.04
+    assert 0.0 < pick.opening_m < scene.target_grasp.width  # squeezed, not closed on nothing
+    assert execution.grasp_position_error_m < 0.003 and execution.grasp_angle_error_deg < 3.0
+    html = export_html(meshcat, tmp_path / "execution.html")
+    assert html.stat().st_size > 100_000
+
+
+def test_pick_without_closing_fails_naming_the_object(box_pick):
+    scene, plan = box_pick
+    execution = execute(_without_closing(plan, 0), scene)
+    assert not execution.success and not execution.steps[0].in_hand
+    assert execution.reason.startswith("spoon was not lifted with the hand in step 1"), execution.reason
