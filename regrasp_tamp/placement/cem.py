@@ -14,9 +14,9 @@ from regrasp_tamp.placement.geometry import axis_angle_to_matrix
 class CEMConfig:
     """The paper's released code: population 4, 2 elites, 1 iteration, std 0.01 (barely a refinement)."""
 
-    population: int = 16
-    elites: int = 4
-    iterations: int = 3
+    population: int = 8
+    elites: int = 2
+    iterations: int = 2
     std_translation_m: float = 0.01
     std_rotation_rad: float = 0.08
     refine_top_k: int | None = 32  # refine the K best-scored proposals (None: all of them)
