@@ -22,6 +22,7 @@ from pydrake.geometry import (
     RenderEngineVtkParams,
     Role,
 )
+from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import LoadModelDirectivesFromString, ProcessModelDirectives
 from pydrake.multibody.plant import ApplyMultibodyPlantConfig, MultibodyPlantConfig
@@ -164,6 +165,7 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
         X_WG = plant.CalcRelativeTransform(context, plant.world_frame(), plant.GetFrameByName("grasp_frame", gripper))
         X_WO = X_WG @ RigidTransform(X_OG_from_grasp(held.grasp)).inverse()
         plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(held.asset, objects[held.name]), X_WO)
+    _make_default_quaternions_exactly_unit(plant, objects.values())
 
     cameras, specs = {}, ()
     if config.cameras:
@@ -176,6 +178,28 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
     station = Station(scene, robot_builder.Build(), arm, gripper, objects, cameras, specs)
     _check_no_interpenetration(station)
     return station
+
+
+def _exactly_unit(q: np.ndarray) -> np.ndarray:
+    """The fixed point of normalisation near q (so that renormalising it changes no bit)."""
+    q = np.asarray(q, dtype=float)
+    for _ in range(20):
+        normalised = q / np.sqrt(q @ q)
+        if np.array_equal(normalised, q):
+            break
+        q = normalised
+    return q
+
+
+def _make_default_quaternions_exactly_unit(plant, model_instances) -> None:
+    """Drake's collision checker asserts that interpolating the default configuration with itself
+    returns it bit for bit; a quaternion one ulp off unit norm (from an rpy pose) breaks that."""
+    for model in model_instances:
+        for index in plant.GetJointIndices(model):
+            joint = plant.get_joint(index)
+            if joint.type_name() == "quaternion_floating":
+                wxyz = joint.get_default_quaternion().wxyz()
+                joint.set_default_quaternion(Quaternion(_exactly_unit(wxyz)))
 
 
 def _ensure_cache_package() -> None:

@@ -21,3 +21,14 @@ def distance_to_mesh(mesh, points: np.ndarray) -> np.ndarray:
     scene.add_triangles(o3d.core.Tensor(mesh.vertices.astype(np.float32)),
                         o3d.core.Tensor(mesh.faces.astype(np.uint32)))
     return scene.compute_distance(o3d.core.Tensor(np.asarray(points, dtype=np.float32))).numpy()
+
+
+@pytest.fixture(scope="session")
+def teaser_plan(teaser_path):
+    """The teaser scene and its plan with the heuristic sampler (shared: planning takes a while)."""
+    from regrasp_tamp.placement import HeuristicSampler
+    from regrasp_tamp.planner import solve_regrasp
+    from regrasp_tamp.scene import Scene
+
+    scene = Scene.from_yaml(teaser_path)
+    return scene, solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)

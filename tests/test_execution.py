@@ -32,9 +32,8 @@ BOX_SCENE = {
 
 
 @pytest.fixture(scope="module")
-def teaser(teaser_path) -> tuple[Scene, Plan]:
-    scene = Scene.from_yaml(teaser_path)
-    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120, seed=0)
+def teaser(teaser_plan) -> tuple[Scene, Plan]:
+    scene, plan = teaser_plan
     assert plan.success, plan.reason
     return scene, plan
 

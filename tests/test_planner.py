@@ -4,7 +4,6 @@ import json
 import time
 
 import numpy as np
-import pytest
 import yaml
 
 from regrasp_tamp.grasping import grasps_match
@@ -42,12 +41,6 @@ def test_target_grasp_off_the_object_fails_with_reason(teaser_path, tmp_path):
     plan = solve_regrasp(_scene_with(teaser_path, tmp_path, lambda d: d["target"].update(grasp=off)),
                          sampler=HeuristicSampler())
     assert not plan.success and "from the surface" in plan.reason
-
-
-@pytest.fixture(scope="module")
-def teaser_plan(teaser_path):
-    scene = Scene.from_yaml(teaser_path)
-    return scene, solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)
 
 
 def test_teaser_needs_an_intermediate_placement(teaser_plan):
