@@ -292,7 +292,8 @@ def cmd_grasps(args) -> int:
     synthesis = synthesize_grasps(cloud, obj.X_WO, viewpoints_W=[c.X_WC[:3, 3] for c in cameras],
                                   config=GraspSynthesisConfig(friction_coefficient=args.friction))
     checker = OperationChecker(CollisionWorld(scene))
-    search = checker.valid_grasps(args.object, synthesis.candidates, max_valid=args.max)
+    search = checker.valid_grasps(args.object, synthesis.candidates, max_valid=args.max,
+                                  one_per_pair=not args.all_approaches)
     rounded = lambda v: [round(float(x), 6) for x in np.ravel(v)]  # noqa: E731
     grasps = [{"grasp": {"p": rounded(op.grasp.p_Op), "q": rounded(op.grasp.p_Oq), "d": rounded(op.grasp.d_O)},
                "width_m": round(op.grasp.width, 6), "X_WG": [rounded(row) for row in op.X_WG],
@@ -428,6 +429,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--friction", type=float, default=0.5, help="friction coefficient (default 0.5)")
     p.add_argument("--points", type=int, default=4096, help="cloud size after downsampling (default 4096)")
     p.add_argument("--camera-scale", type=int, default=2, help="camera resolution factor (default 2)")
+    p.add_argument("--all-approaches", action="store_true",
+                   help="list every valid approach of a contact pair (default: the best one per pair)")
     p.set_defaults(func=cmd_grasps)
     return parser
 

@@ -1,0 +1,341 @@
+"""Validity of grasping and placement operations in an arrangement, with their arm configurations.
+
+A grasping operation (object at X_WO, grasp G): the hand is empty and open (`approach_opening_m`).
+1. IK for G at X_WG = X_WO X_OG (or G turned by pi about z_G: the fingers are interchangeable, and
+   the returned grasp then has p and q swapped), collision-free against everything, the object
+   included (the open fingers must straddle it).
+2. Approach: pre-grasp at X_WG translated by -`approach_offset_m` along z_G; the joint-space
+   segment pre-grasp -> grasp is checked densely and must track the straight line.
+3. Closing: the fingers, at the grasp configuration, are checked at every millimetre from open down
+   to the grasp width plus `finger_clearance_m` per side: nothing may be met before the contacts.
+4. Lift (retreat with the object): G raised by `lift_m` along +z_W (a retreat along -z_G would drag
+   a side-grasped object across its support). The robot is checked over the whole segment without
+   the object; the object, attached to the gripper, over the part where it has risen by at least
+   `contact_tolerance_m` (it starts in resting contact with its support).
+
+A placement operation (object held with grasp G, placed at X_WO'): the mirror image. The place
+configuration puts G at X_WO' X_OG (no flip: the object turns with G); the descent from `lift_m`
+above is checked like the lift; then the fingers open (checked every millimetre, the object now in
+the scene at X_WO'), and the gripper retreats by `approach_offset_m` along -z_G.
+"""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, HeldObject
+from regrasp_tamp.grasp_synthesis import GraspCandidate, GripperGeometry
+from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
+from regrasp_tamp.kinematics import ArmIK, IkFailure, IkResult
+from regrasp_tamp.scene import Grasp
+
+
+class OperationFailure(enum.Enum):
+    TOO_WIDE = "too_wide"
+    UNREACHABLE = "unreachable"
+    GRASP_IN_COLLISION = "grasp_in_collision"
+    APPROACH_IN_COLLISION = "approach_in_collision"
+    FINGERS_BLOCKED = "fingers_blocked"
+    LIFT_IN_COLLISION = "lift_in_collision"
+    PLACE_IN_COLLISION = "place_in_collision"
+    DESCENT_IN_COLLISION = "descent_in_collision"
+    RELEASE_IN_COLLISION = "release_in_collision"
+    RETREAT_IN_COLLISION = "retreat_in_collision"
+
+
+@dataclass(frozen=True)
+class OperationConfig:
+    approach_offset_m: float = 0.05  # pre-grasp and post-release retreat distance along -z_G
+    lift_m: float = 0.05  # lift after grasping, and height of the pre-place pose, along +z_W
+    contact_tolerance_m: float = 0.005  # height over which the object is in contact with its support
+    finger_clearance_m: float = 0.002  # closing is checked down to width + 2x this
+    approach_opening_m: float = GRIPPER_MAX_OPENING_M  # the open hand, for approach and release
+    step_m: float = DEFAULT_STEP_M  # dense checks: no robot point moves more than this between samples
+    max_line_deviation_m: float = 0.005  # straight-line segments: G's distance from the Cartesian line
+
+
+@dataclass(frozen=True)
+class GraspOperation:
+    """Picking `object_name` at X_WO with `grasp` (as executed: p and q swapped if the IK flipped G)."""
+
+    object_name: str
+    grasp: Grasp
+    X_WO: np.ndarray = field(repr=False)
+    X_WG: np.ndarray = field(repr=False)
+    q_pregrasp: np.ndarray | None = field(repr=False)
+    q_grasp: np.ndarray | None = field(repr=False)
+    q_lift: np.ndarray | None = field(repr=False)
+    failure: OperationFailure | None
+    message: str
+    approach_opening_m: float = GRIPPER_MAX_OPENING_M
+    time_s: float = 0.0
+
+    @property
+    def success(self) -> bool:
+        return self.failure is None
+
+    @property
+    def held(self) -> HeldObject:
+        return HeldObject(self.object_name, self.grasp)
+
+
+@dataclass(frozen=True)
+class PlaceOperation:
+    """Placing the held `object_name` (held with `grasp`) at X_WO."""
+
+    object_name: str
+    grasp: Grasp
+    X_WO: np.ndarray = field(repr=False)
+    X_WG: np.ndarray = field(repr=False)
+    q_preplace: np.ndarray | None = field(repr=False)
+    q_place: np.ndarray | None = field(repr=False)
+    q_retreat: np.ndarray | None = field(repr=False)
+    failure: OperationFailure | None
+    message: str
+    release_opening_m: float = GRIPPER_MAX_OPENING_M
+    time_s: float = 0.0
+
+    @property
+    def success(self) -> bool:
+        return self.failure is None
+
+
+@dataclass(frozen=True)
+class GraspSearch:
+    """Valid grasping operations found among ranked candidates, and why the others failed."""
+
+    operations: tuple[GraspOperation, ...]
+    num_checked: int
+    failures: dict[str, int]
+    time_s: float
+
+
+def _translate(X: np.ndarray, d: np.ndarray) -> np.ndarray:
+    out = X.copy()
+    out[:3, 3] += d
+    return out
+
+
+def _swapped(grasp: Grasp) -> Grasp:
+    return Grasp(grasp.p_Oq.copy(), grasp.p_Op.copy(), grasp.d_O.copy())
+
+
+class _Fail(Exception):
+    def __init__(self, failure: OperationFailure, message: str):
+        super().__init__(message)
+        self.failure, self.message = failure, message
+
+
+class OperationChecker:
+    """Checks grasping and placement operations in a `CollisionWorld` (its current arrangement)."""
+
+    def __init__(self, world: CollisionWorld, ik: ArmIK | None = None, config: OperationConfig | None = None):
+        self.world = world
+        self.ik = ik or ArmIK(world)
+        self.config = config or OperationConfig()
+        self._corners_G = GripperGeometry().corners_G(self.config.approach_opening_m)
+        self._table = self._table_slab()
+
+    def _table_slab(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(lower, upper) corners of the table's box in W (axis-aligned tables only), or None."""
+        from pydrake.geometry import Box
+
+        plant = self.world.plant
+        inspector = self.world.checker.model().scene_graph().model_inspector()
+        body = plant.GetBodyByName("table_top")
+        X_WT = self.world.scene.X_WT
+        for g in plant.GetCollisionGeometriesForBody(body):
+            shape = inspector.GetShape(g)
+            if isinstance(shape, Box) and np.allclose(np.abs(X_WT[:3, :3]), np.eye(3)):
+                X_WB = X_WT @ inspector.GetPoseInFrame(g).GetAsMatrix4()
+                half = 0.5 * np.abs(X_WT[:3, :3] @ np.asarray(shape.size()))
+                return X_WB[:3, 3] - half, X_WB[:3, 3] + half
+        return None
+
+    def gripper_in_table(self, X_WG: np.ndarray) -> bool:
+        """Does a corner of the open gripper at X_WG lie inside the table's slab? (no IK needed)"""
+        if self._table is None:
+            return False
+        corners = self._corners_G @ X_WG[:3, :3].T + X_WG[:3, 3]
+        lower, upper = self._table
+        return bool(np.any(np.all((corners > lower) & (corners < upper), axis=1)))
+
+    # ---- helpers ---------------------------------------------------------------------------
+
+    def _solve(self, X_WG: np.ndarray, q_ref, in_collision: OperationFailure, what: str,
+               allow_flip: bool = False) -> IkResult:
+        result = self.ik.solve(X_WG, q_ref=q_ref, allow_flip=allow_flip)
+        if result.success:
+            return result
+        failure = OperationFailure.UNREACHABLE if result.failure is IkFailure.UNREACHABLE else in_collision
+        raise _Fail(failure, f"{what}: {result.message}")
+
+    def _line_samples(self, q_a: np.ndarray, q_b: np.ndarray, failure: OperationFailure,
+                      what: str) -> tuple[np.ndarray, np.ndarray]:
+        """Dense samples of the joint segment q_a -> q_b and G's positions; G must keep to its line."""
+        samples = self.world.segment_samples(q_a, q_b, self.config.step_m)
+        p = self.world.p_WG(samples)
+        a, b = p[0], p[-1]
+        u = (b - a) / max(np.linalg.norm(b - a), 1e-12)
+        off_line = np.linalg.norm((p - a) - np.outer((p - a) @ u, u), axis=1).max()
+        if off_line > self.config.max_line_deviation_m:
+            raise _Fail(failure, f"{what}: the arm leaves the straight line by {off_line * 1000:.1f} mm")
+        return samples, p
+
+    def _check_samples(self, samples: np.ndarray, failure: OperationFailure, what: str,
+                       index: np.ndarray | None = None) -> None:
+        """Collision check of samples (or of samples[index]) in the world's current state."""
+        index = np.arange(len(samples)) if index is None else index
+        bad = self.world.first_collision_certified(samples[index])
+        if bad is not None:
+            k = int(index[bad])
+            raise _Fail(failure, f"{what} collides {k}/{len(samples) - 1} of the way: "
+                                 f"{self.world.describe_collision(samples[k])}")
+
+    def _check_fingers(self, q: np.ndarray, widths: np.ndarray, failure: OperationFailure, what: str) -> None:
+        for width in widths:
+            self.world.set_gripper_opening(float(width))
+            if not self.world.is_collision_free(q):
+                raise _Fail(failure, f"{what} at {width * 1000:.0f} mm: {self.world.describe_collision(q)}")
+
+    # ---- grasping --------------------------------------------------------------------------
+
+    def check_grasp(self, name: str, grasp: Grasp, *, X_WO: np.ndarray | None = None,
+                    q_ref: np.ndarray | None = None) -> GraspOperation:
+        """Is picking `name` (at X_WO, default its pose in the world) with `grasp` possible?"""
+        start = time.perf_counter()
+        cfg, world = self.config, self.world
+        X_WO = world.object_pose(name) if X_WO is None else np.asarray(X_WO, float)
+        X_WG = X_WO @ X_OG_from_grasp(grasp)
+        q = {"pre": None, "grasp": None, "lift": None}
+        try:
+            if grasp.width > cfg.approach_opening_m - 2 * cfg.finger_clearance_m:
+                raise _Fail(OperationFailure.TOO_WIDE, f"grasp {grasp.width * 1000:.1f} mm wide, the open hand "
+                                                       f"{cfg.approach_opening_m * 1000:.0f} mm")
+            with world.scoped():
+                world.set_held(None)
+                world.set_arrangement({name: X_WO})
+                world.set_gripper_opening(cfg.approach_opening_m)
+                result = self._solve(X_WG, q_ref, OperationFailure.GRASP_IN_COLLISION, "grasp", allow_flip=True)
+                if result.flipped:
+                    grasp = _swapped(grasp)
+                    X_WG = X_WO @ X_OG_from_grasp(grasp)
+                q["grasp"] = result.q
+                X_pre = X_WG.copy()
+                X_pre[:3, 3] -= cfg.approach_offset_m * X_WG[:3, 2]
+                q["pre"] = self._solve(X_pre, q["grasp"], OperationFailure.APPROACH_IN_COLLISION, "pre-grasp").q
+                samples, _ = self._line_samples(q["pre"], q["grasp"], OperationFailure.APPROACH_IN_COLLISION,
+                                                "approach")
+                self._check_samples(samples, OperationFailure.APPROACH_IN_COLLISION, "approach")
+                closing = np.arange(cfg.approach_opening_m, grasp.width + 2 * cfg.finger_clearance_m, -0.002)
+                self._check_fingers(q["grasp"], closing, OperationFailure.FINGERS_BLOCKED, "closing fingers")
+                # The robot alone over the whole lift, then the object too once it is off its support.
+                world.set_held(HeldObject(name, grasp), attached=False)
+                X_lift = _translate(X_WG, [0.0, 0.0, cfg.lift_m])
+                q["lift"] = self._solve(X_lift, q["grasp"], OperationFailure.LIFT_IN_COLLISION, "lift").q
+                samples, p = self._line_samples(q["grasp"], q["lift"], OperationFailure.LIFT_IN_COLLISION, "lift")
+                self._check_samples(samples, OperationFailure.LIFT_IN_COLLISION, "lift")
+                world.set_held(HeldObject(name, grasp))
+                off_support = np.flatnonzero(p[:, 2] - X_WG[2, 3] >= cfg.contact_tolerance_m)
+                self._check_samples(samples, OperationFailure.LIFT_IN_COLLISION, "lift with the object", off_support)
+        except _Fail as fail:
+            return GraspOperation(name, grasp, X_WO, X_WG, q["pre"], q["grasp"], q["lift"], fail.failure,
+                                  fail.message, cfg.approach_opening_m, time.perf_counter() - start)
+        return GraspOperation(name, grasp, X_WO, X_WG, q["pre"], q["grasp"], q["lift"], None, "valid",
+                              cfg.approach_opening_m, time.perf_counter() - start)
+
+    def screen_grasp(self, name: str, grasp: Grasp, X_WO: np.ndarray | None = None) -> OperationFailure | None:
+        """Cheap necessary test: the open gripper clear of the table's slab, then closed-form IK and one
+        collision check per solution (no optimizer)."""
+        cfg, world = self.config, self.world
+        if grasp.width > cfg.approach_opening_m - 2 * cfg.finger_clearance_m:
+            return OperationFailure.TOO_WIDE
+        X_WO = world.object_pose(name) if X_WO is None else X_WO
+        X_WG = X_WO @ X_OG_from_grasp(grasp)
+        if self.gripper_in_table(X_WG):  # the flipped pose has the same corners
+            return OperationFailure.GRASP_IN_COLLISION
+        X_flip = X_WO @ X_OG_from_grasp(_swapped(grasp))
+        solutions = np.concatenate([self.ik.analytic_solutions(X_WG), self.ik.analytic_solutions(X_flip)])
+        if not len(solutions):
+            return OperationFailure.UNREACHABLE
+        with world.scoped():
+            world.set_held(None)
+            world.set_arrangement({name: X_WO})
+            world.set_gripper_opening(cfg.approach_opening_m)
+            free = world.are_collision_free(solutions)
+        return None if free.any() else OperationFailure.GRASP_IN_COLLISION
+
+    def valid_grasps(self, name: str, candidates: list[GraspCandidate] | tuple[GraspCandidate, ...], *,
+                     max_valid: int = 10, max_checked: int | None = None, q_ref: np.ndarray | None = None,
+                     one_per_pair: bool = False) -> GraspSearch:
+        """Full checks of the ranked candidates, in order, until `max_valid` operations are valid.
+
+        With `one_per_pair`, a contact pair that already gave a valid operation is not checked again
+        (its other approach directions are skipped), for a more varied list."""
+        start = time.perf_counter()
+        failures: Counter[str] = Counter()
+        valid, checked, done_pairs = [], 0, set()
+        X_WO = self.world.object_pose(name)
+        for candidate in candidates[:max_checked]:
+            if len(valid) >= max_valid:
+                break
+            if one_per_pair and candidate.pair_index in done_pairs:
+                continue
+            checked += 1
+            screened = self.screen_grasp(name, candidate.grasp, X_WO)
+            if screened is not None:
+                failures[screened.value] += 1
+                continue
+            op = self.check_grasp(name, candidate.grasp, X_WO=X_WO, q_ref=q_ref)
+            if op.success:
+                valid.append(op)
+                done_pairs.add(candidate.pair_index)
+            else:
+                failures[op.failure.value] += 1
+        return GraspSearch(tuple(valid), checked, dict(failures), time.perf_counter() - start)
+
+    # ---- placement -------------------------------------------------------------------------
+
+    def check_place(self, name: str, grasp: Grasp, X_WO: np.ndarray, *,
+                    q_ref: np.ndarray | None = None) -> PlaceOperation:
+        """Can the object `name`, held with `grasp`, be put down at X_WO (and let go)?"""
+        start = time.perf_counter()
+        cfg, world = self.config, self.world
+        X_WO = np.asarray(X_WO, float)
+        X_WG = X_WO @ X_OG_from_grasp(grasp)
+        q = {"pre": None, "place": None, "retreat": None}
+        held = HeldObject(name, grasp)
+        try:
+            with world.scoped():
+                world.set_held(held, attached=False)
+                q["place"] = self._solve(X_WG, q_ref, OperationFailure.PLACE_IN_COLLISION, "place").q
+                X_pre = _translate(X_WG, [0.0, 0.0, cfg.lift_m])
+                q["pre"] = self._solve(X_pre, q["place"], OperationFailure.DESCENT_IN_COLLISION, "pre-place").q
+                samples, p = self._line_samples(q["pre"], q["place"], OperationFailure.DESCENT_IN_COLLISION,
+                                                "descent")
+                self._check_samples(samples, OperationFailure.DESCENT_IN_COLLISION, "descent")
+                world.set_held(held)
+                off_support = np.flatnonzero(p[:, 2] - X_WG[2, 3] >= cfg.contact_tolerance_m)
+                self._check_samples(samples, OperationFailure.DESCENT_IN_COLLISION, "descent with the object",
+                                    off_support)
+                world.set_held(None)
+                world.set_arrangement({name: X_WO})
+                opening = np.arange(grasp.width + 2 * cfg.finger_clearance_m, cfg.approach_opening_m + 1e-9, 0.002)
+                self._check_fingers(q["place"], opening, OperationFailure.RELEASE_IN_COLLISION, "opening fingers")
+                world.set_gripper_opening(cfg.approach_opening_m)
+                X_ret = X_WG.copy()
+                X_ret[:3, 3] -= cfg.approach_offset_m * X_WG[:3, 2]
+                q["retreat"] = self._solve(X_ret, q["place"], OperationFailure.RETREAT_IN_COLLISION, "retreat").q
+                samples, _ = self._line_samples(q["place"], q["retreat"], OperationFailure.RETREAT_IN_COLLISION,
+                                                "retreat")
+                self._check_samples(samples, OperationFailure.RETREAT_IN_COLLISION, "retreat")
+        except _Fail as fail:
+            return PlaceOperation(name, grasp, X_WO, X_WG, q["pre"], q["place"], q["retreat"], fail.failure,
+                                  fail.message, cfg.approach_opening_m, time.perf_counter() - start)
+        return PlaceOperation(name, grasp, X_WO, X_WG, q["pre"], q["place"], q["retreat"], None, "valid",
+                              cfg.approach_opening_m, time.perf_counter() - start)

@@ -1,0 +1,177 @@
+"""Antipodal grasps from partial clouds: force closure, 36 approaches, and rejection by the scene."""
+
+import dataclasses
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+import trimesh
+
+from regrasp_tamp.assets import get_asset
+from regrasp_tamp.collision import CollisionWorld
+from regrasp_tamp.grasp_synthesis import (
+    GraspSynthesisConfig,
+    GripperGeometry,
+    approach_directions,
+    friction_cone_margin,
+    is_force_closure,
+    synthesize_grasps,
+)
+from regrasp_tamp.grasping import X_OG_from_grasp
+from regrasp_tamp.operations import OperationChecker, OperationFailure
+from regrasp_tamp.paths import SDF_DIR
+from regrasp_tamp.perception import PerceptionConfig, observe_objects
+from regrasp_tamp.scene import Grasp, Scene, default_cameras
+from regrasp_tamp.station import build_station
+
+SPOON = "spoon_05"
+
+
+def handle_contacts(x: float):
+    """The two side points of the spoon's handle at O-frame x, at mid-height, with mesh normals."""
+    mesh = get_asset(SPOON).mesh
+    hits, _, _ = mesh.ray.intersects_location([[x, 0.0, 0.1]], [[0.0, 0.0, -1.0]])
+    z = 0.5 * (hits[:, 2].min() + hits[:, 2].max())
+    side, _, tri = mesh.ray.intersects_location([[x, 0.1, z], [x, -0.1, z]], [[0, -1.0, 0], [0, 1.0, 0]])
+    order = np.argsort(-side[:, 1])  # +y side first
+    return side[order[0]], mesh.face_normals[tri[order[0]]], side[order[-1]], mesh.face_normals[tri[order[-1]]]
+
+
+def test_grasp_across_the_handle_is_force_closure_and_one_face_is_not():
+    p, n_p, q, n_q = handle_contacts(0.06)
+    assert n_p[1] > 0.95 and n_q[1] < -0.95  # the handle's two side faces
+    assert is_force_closure(p, n_p, q, n_q, 0.5)
+    assert friction_cone_margin(p, n_p, q, n_q, 0.5) > np.radians(20)
+    # two points of the same (top) face: the segment is tangent to the face, outside both cones
+    mesh = get_asset(SPOON).mesh
+    hits, _, tri = mesh.ray.intersects_location([[0.05, 0, 0.1], [0.07, 0, 0.1]], [[0, 0, -1.0]] * 2)
+    top = [np.argmax(np.where(np.isclose(hits[:, 0], x), hits[:, 2], -1)) for x in (0.05, 0.07)]
+    (a, b), (n_a, n_b) = hits[top], mesh.face_normals[tri[top]]
+    assert n_a[2] > 0.9 and n_b[2] > 0.9
+    assert not is_force_closure(a, n_a, b, n_b, 0.5)
+    # a segment 30 degrees off the normals is closure with mu = 1 (45 deg cones), not with mu = 0.5
+    tilt = np.array([0.0, np.cos(np.radians(30)), np.sin(np.radians(30))])
+    assert is_force_closure(q, n_q, q + 0.01 * tilt, n_p, 1.0)
+    assert not is_force_closure(q, n_q, q + 0.01 * tilt, n_p, 0.5)
+
+
+def test_36_approach_directions_around_the_contact_axis():
+    p, q = np.array([0.0, -0.01, 0.02]), np.array([0.01, 0.01, 0.02])
+    d = approach_directions(p, q)
+    assert d.shape == (36, 3)
+    np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0)
+    np.testing.assert_allclose(d @ (q - p), 0.0, atol=1e-12)
+    angles = np.degrees(np.arccos(np.clip(np.sum(d * np.roll(d, -1, axis=0), axis=1), -1, 1)))
+    np.testing.assert_allclose(angles, 10.0, atol=1e-9)
+    assert d[0] @ [0, 0, -1] == pytest.approx(1.0)  # direction 0 points straight down here
+
+
+def test_gripper_geometry_matches_the_sdf():
+    g = GripperGeometry()
+    root = ET.fromstring((SDF_DIR / "gripper.sdf").read_text().replace("drake:", "drake_"))  # no xmlns in SDF
+    links = {link.get("name"): link for link in root.iter("link")}
+    G_z = float(next(f for f in root.iter("frame") if f.get("name") == "grasp_frame").find("pose").text.split()[2])
+    finger = links["left_finger"].find("collision")
+    size = [float(v) for v in finger.find("geometry/box/size").text.split()]
+    centre_z = float(finger.find("pose").text.split()[2])
+    assert (g.finger_thickness_m, g.finger_width_m) == pytest.approx(size[:2])
+    assert g.finger_z_range_m == pytest.approx((centre_z - size[2] / 2 - G_z, centre_z + size[2] / 2 - G_z))
+    palm = links["gripper_base"].find("collision")
+    palm_size = [float(v) for v in palm.find("geometry/box/size").text.split()]
+    palm_z = float(palm.find("pose").text.split()[2])
+    assert g.palm_size_m == pytest.approx(palm_size[:2])
+    assert g.palm_z_range_m == pytest.approx((palm_z - palm_size[2] / 2 - G_z, palm_z + palm_size[2] / 2 - G_z))
+
+
+@pytest.fixture(scope="module")
+def spoon_cloud(tabletop_path):
+    scene = Scene.from_yaml(tabletop_path)
+    cameras = tuple(dataclasses.replace(c, width=640, height=480) for c in default_cameras())
+    station = build_station(dataclasses.replace(scene, cameras=cameras))
+    clouds = observe_objects(station, station.diagram.CreateDefaultContext(), PerceptionConfig(num_points=4096))
+    return scene.object("spoon").X_WO, clouds["spoon"]
+
+
+def test_synthesis_from_the_partial_cloud_finds_handle_grasps(spoon_cloud):
+    X_WO, cloud_W = spoon_cloud
+    config = GraspSynthesisConfig()
+    result = synthesize_grasps(cloud_W, X_WO, config=config)
+    assert result.time_s < 3.0
+    assert result.num_pairs > 0 and len(result.candidates) > 10
+    scores = [c.score for c in result.candidates]
+    assert scores == sorted(scores, reverse=True)
+    mesh = get_asset(SPOON).mesh
+    per_pair: dict[int, set[int]] = {}
+    for c in result.candidates:
+        g = c.grasp
+        assert config.min_width_m <= g.width <= config.max_width_m
+        assert abs(g.d_O @ (g.p_Oq - g.p_Op)) < 1e-9
+        per_pair.setdefault(c.pair_index, set()).add(c.approach_index)
+    assert all(len(a) <= 36 for a in per_pair.values())
+    contacts = np.array([[c.grasp.p_Op, c.grasp.p_Oq] for c in result.candidates]).reshape(-1, 3)
+    _, distance, _ = trimesh.proximity.closest_point(mesh, contacts)
+    assert distance.max() < 0.003  # contacts are on the real surface
+    best = result.candidates[0].grasp
+    _, _, tri = trimesh.proximity.closest_point(mesh, np.array([best.p_Op, best.p_Oq]))
+    normals = mesh.face_normals[tri]
+    handle = get_asset(SPOON).parts[-1].mesh  # the spoon's last convex part is its handle
+    assert trimesh.proximity.closest_point(handle, np.array([best.p_Op, best.p_Oq]))[1].max() < 0.0015
+    assert is_force_closure(best.p_Op, normals[0], best.p_Oq, normals[1], 0.5)  # by the true normals
+    # the same cloud given in the object frame gives the same grasps
+    again = synthesize_grasps((cloud_W - X_WO[:3, 3]) @ X_WO[:3, :3], X_WO, points_in_world=False, config=config)
+    np.testing.assert_allclose(again.candidates[0].grasp.p_Op, best.p_Op, atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def checker(tabletop_path):
+    return OperationChecker(CollisionWorld(Scene.from_yaml(tabletop_path)))
+
+
+def test_grasp_whose_gripper_would_hit_the_table_is_rejected(checker):
+    world = checker.world
+    X_WO = world.object_pose("spoon")
+    p, _, q, _ = handle_contacts(0.08)
+    above = Grasp(p, q, np.array([0.0, 0.0, -1.0]))  # from above, at the end of the handle
+    op = checker.check_grasp("spoon", above)
+    assert op.success, op.message
+    X_WG = world.X_WG(op.q_grasp)
+    np.testing.assert_allclose(X_WG, X_WO @ X_OG_from_grasp(op.grasp), atol=1e-3)
+    assert world.X_WG(op.q_pregrasp)[2, 3] == pytest.approx(X_WG[2, 3] + 0.05, abs=1e-3)
+    assert world.X_WG(op.q_lift)[2, 3] == pytest.approx(X_WG[2, 3] + 0.05, abs=1e-3)
+    # from the side along the handle, the palm (50 mm tall here) reaches below the table top
+    p, _, q, _ = handle_contacts(0.06)
+    side = Grasp(p, q, np.array([-1.0, 0.0, 0.0]))
+    assert checker.screen_grasp("spoon", side) is OperationFailure.GRASP_IN_COLLISION
+    op = checker.check_grasp("spoon", side)
+    assert op.failure is OperationFailure.GRASP_IN_COLLISION and "table_top" in op.message
+    # from below the spoon: through the table
+    below = Grasp(p, q, np.array([0.0, 0.0, 1.0]))
+    assert not checker.check_grasp("spoon", below).success
+
+
+def yaw_pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:
+    X = np.eye(4)
+    X[:2, :2] = [[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]
+    X[:3, 3] = [x, y, z]
+    return X
+
+
+def test_placement_operation_checks_the_held_object(checker):
+    world = checker.world
+    p, _, q, _ = handle_contacts(0.08)
+    pick = checker.check_grasp("spoon", Grasp(p, q, np.array([0.0, 0.0, -1.0])))
+    assert pick.success, pick.message
+    free_spot = yaw_pose(0.55, 0.2, 0.0, 0.3)
+    place = checker.check_place("spoon", pick.grasp, free_spot, q_ref=pick.q_lift)
+    assert place.success, place.message
+    X_WG = world.X_WG(place.q_place)
+    np.testing.assert_allclose(X_WG, free_spot @ X_OG_from_grasp(pick.grasp), atol=1e-3)
+    assert world.X_WG(place.q_preplace)[2, 3] == pytest.approx(X_WG[2, 3] + 0.05, abs=1e-3)
+    np.testing.assert_allclose(world.X_WG(place.q_retreat)[:3, 3], X_WG[:3, 3] - 0.05 * X_WG[:3, 2], atol=1e-3)
+    # G over the middle of the open box, the spoon's scoop end through its wall: only the held object collides
+    box = world.object_pose("box")
+    into_wall = yaw_pose(0.0, 0.0, 0.03, 0.0)
+    into_wall[:3, 3] = box[:3, 3] + [-0.085, 0.0, 0.03]
+    bad = checker.check_place("spoon", pick.grasp, into_wall)
+    assert bad.failure is OperationFailure.DESCENT_IN_COLLISION and "held spoon vs box" in bad.message
+    assert world.held is None and "spoon" in world.arrangement()  # the checks leave the world as it was

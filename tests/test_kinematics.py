@@ -1,0 +1,132 @@
+"""UR5 IK (closed form + Drake InverseKinematics/SNOPT), typed failures, and the collision world."""
+
+import numpy as np
+import pytest
+
+from regrasp_tamp.collision import CollisionWorld, HeldObject, held_object_hulls
+from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
+from regrasp_tamp.kinematics import (
+    PLANNING_Q_LOWER,
+    PLANNING_Q_UPPER,
+    ArmIK,
+    IkFailure,
+    pose_error,
+    ur5_analytic_ik,
+)
+from regrasp_tamp.robot import HOME_Q, ur5_dh_forward_kinematics
+from regrasp_tamp.scene import Scene
+
+
+@pytest.fixture(scope="module")
+def world(tabletop_path):
+    return CollisionWorld(Scene.from_yaml(tabletop_path))
+
+
+@pytest.fixture(scope="module")
+def ik(world):
+    return ArmIK(world)
+
+
+def drake_X_WG(world, q):
+    plant = world.plant
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, world.full_q(q))
+    return plant.CalcRelativeTransform(context, plant.world_frame(),
+                                       plant.GetFrameByName("grasp_frame", world.gripper)).GetAsMatrix4()
+
+
+def test_closed_form_ik_inverts_the_dh_model():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        q = rng.uniform(-np.pi, np.pi, 6)
+        X = ur5_dh_forward_kinematics(q)
+        solutions = ur5_analytic_ik(X)
+        assert 1 <= len(solutions) <= 8
+        for s in solutions:
+            np.testing.assert_allclose(ur5_dh_forward_kinematics(s), X, atol=1e-9)
+        wrapped = (solutions - q + np.pi) % (2 * np.pi) - np.pi
+        assert np.abs(wrapped).max(axis=1).min() < 1e-7  # q itself is one of them
+    far = np.eye(4)
+    far[:3, 3] = [2.0, 0.0, 0.0]
+    assert len(ur5_analytic_ik(far)) == 0
+
+
+def random_free_configurations(world, n, seed=0):
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < n:
+        q = rng.uniform(PLANNING_Q_LOWER, PLANNING_Q_UPPER)
+        if world.X_WG(q)[2, 3] > 0.03 and world.clearance_m(q) > 0.01:
+            out.append(q)
+    return np.array(out)
+
+
+def test_ik_of_fk_recovers_the_pose_within_1mm(world, ik):
+    for q in random_free_configurations(world, 20):
+        X_WG = drake_X_WG(world, q)
+        np.testing.assert_allclose(world.X_WG(q), X_WG, atol=1e-9)  # DH model == Drake plant
+        result = ik.solve(X_WG, q_ref=np.asarray(HOME_Q))
+        assert result.success, result.message
+        position, angle = pose_error(drake_X_WG(world, result.q), X_WG)  # checked on the Drake plant
+        assert position < 1e-3 and angle < 1e-2
+        assert np.all(result.q >= PLANNING_Q_LOWER) and np.all(result.q <= PLANNING_Q_UPPER)
+        assert world.is_collision_free(result.q) and result.clearance_m >= ik.config.min_distance_m - 1e-6
+
+
+def test_ik_without_closed_form_seeds_still_uses_snopt(world):
+    """The optimizer alone (random seeds) solves easy targets; the closed form is only a seed."""
+    class NoSeeds(ArmIK):
+        def analytic_solutions(self, X_WG, q_ref=None):
+            return np.zeros((0, 6))
+
+    ik = NoSeeds(world)
+    solved = 0
+    for q in random_free_configurations(world, 5, seed=3):
+        result = ik.solve(world.X_WG(q), seeds=q[None, :] + 0.05)
+        solved += result.success
+        if result.success:
+            assert pose_error(world.X_WG(result.q), world.X_WG(q))[0] < 1e-3
+    assert solved == 5
+
+
+def test_typed_ik_failures(world, ik):
+    far = np.eye(4)
+    far[:3, 3] = [1.5, 0.0, 0.3]
+    result = ik.solve(far)
+    assert result.failure is IkFailure.UNREACHABLE and result.q is None and not result.success
+    inside_table = np.diag([1.0, -1.0, -1.0, 1.0])  # pointing down, G 3 cm below the table top
+    inside_table[:3, 3] = [0.45, 0.0, -0.03]
+    result = ik.solve(inside_table)
+    assert result.failure is IkFailure.IN_COLLISION and "table_top" in result.message
+    assert ik.solve(inside_table, check_collision=False).success  # reachable, only in collision
+
+
+def test_held_object_moves_with_the_gripper(world):
+    """A held spoon collides with another object where the empty gripper does not."""
+    grasp = Scene.from_yaml(world.scene.source.replace("tabletop", "teaser")).object("spoon").grasp
+    X_WB = world.object_pose("bowl")
+    found = None
+    with world.scoped():
+        for dx in np.linspace(-0.25, -0.05, 21):
+            X_WG = np.diag([1.0, -1.0, -1.0, 1.0])
+            X_WG[:3, 3] = X_WB[:3, 3] + [dx, 0.0, 0.05]
+            for q in ArmIK(world).analytic_solutions(X_WG):
+                world.set_held(None)
+                world.set_gripper_opening(grasp.width)
+                free_alone = world.is_collision_free(q)
+                world.set_held(HeldObject("spoon", grasp))
+                if free_alone and not world.is_collision_free(q):
+                    found = q
+                    break
+            if found is not None:
+                break
+        assert found is not None
+        assert world.gripper_opening_m == pytest.approx(grasp.width)
+        contacts = world.contacts(found)
+        assert contacts and contacts[0].robot_body == "gripper_base/held spoon"
+        assert contacts[0].other_body in ("bowl", "box")
+        # the held object's own body is out of the scene, and the hulls cover its pieces
+        assert world.object_pose("spoon")[2, 3] < -5.0
+        assert len(held_object_hulls("spoon_05")) <= 4
+    assert world.held is None and world.gripper_opening_m == pytest.approx(GRIPPER_MAX_OPENING_M)
+    assert world.object_pose("spoon")[2, 3] == pytest.approx(0.0)
