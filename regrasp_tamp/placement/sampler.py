@@ -59,8 +59,11 @@ def keep(all_T: np.ndarray, all_s: np.ndarray, threshold: float, timings: dict) 
 class PlacementSampler:
     """Proposal generator + stability classifier + CEM (paper, Section 4.2)."""
 
-    def __init__(self, proposal: ProposalNet, classifier: StabilityClassifier, cem: CEMConfig | None = None):
+    def __init__(self, proposal: ProposalNet, classifier: StabilityClassifier, cem: CEMConfig | None = None,
+                 threads: int = 1):
+        """`threads`: torch intra-op threads during `sample` (1 is fastest on a shared 2-core CPU)."""
         self.proposal, self.classifier, self.cem = proposal.eval(), classifier.eval(), cem or CEMConfig()
+        self.threads = threads
 
     @classmethod
     def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None) -> PlacementSampler:
@@ -76,11 +79,21 @@ class PlacementSampler:
         return cls(proposal, classifier, cem)
 
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, cem)
+        return PlacementSampler(self.proposal, self.classifier, cem, self.threads)
 
-    @torch.no_grad()
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
+        """Placements of the observed object on the observed support (both clouds in W), best first."""
+        previous = torch.get_num_threads()
+        torch.set_num_threads(self.threads)
+        try:
+            return self._sample(object_points, support_points, num_samples, threshold, seed)
+        finally:
+            torch.set_num_threads(previous)
+
+    @torch.no_grad()
+    def _sample(self, object_points, support_points, num_samples: int, threshold: float,
+                seed: int) -> PlacementSamples:
         obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
         sup = check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS)
         if num_samples < 1:

@@ -1,0 +1,59 @@
+# regrasp benchmark scene 18 (scene_gen seed 2021); generated, do not edit
+name: bench_18
+seed: 2021
+table:
+  X_WT:
+    translation: [0.35, 0.0, 0.0]
+    rpy_deg: [0.0, 0.0, 0.0]
+robot:
+  X_WB:
+    translation: [0.0, 0.0, 0.0]
+    rpy_deg: [0.0, 0.0, 0.0]
+  q0: [0.0, -1.9, 1.9, -1.571, -1.571, 0.0]
+objects:
+- name: target
+  asset: spatula_06
+  grasp:
+    p: [0.094828594, -0.008845347, 0.031773018]
+    q: [0.098259841, 0.008857664, 0.032418741]
+    d: [-0.314501163, 0.095406588, -0.944450423]
+- name: bowl_1
+  asset: bowl_08
+  X_WO:
+    translation: [0.477812886, 0.115425363, 0.000990141]
+    rpy_deg: [-0.001400791, -0.000160205, 167.27580957]
+target:
+  object: target
+  grasp:
+    p: [0.103578464, 0.001985119, 0.038338873]
+    q: [0.105444488, 0.003742912, 0.030844564]
+    d: [-0.958505077, 0.213859843, -0.188499297]
+cameras:
+- name: camera_0
+  X_WC:
+    translation: [0.874264069, 0.424264069, 0.55]
+    rpy_deg: [-132.510447078, 0.0, 135.0]
+  width: 320
+  height: 240
+  fov_y_deg: 55.0
+- name: camera_1
+  X_WC:
+    translation: [0.025735931, 0.424264069, 0.55]
+    rpy_deg: [-132.510447078, 0.0, -135.0]
+  width: 320
+  height: 240
+  fov_y_deg: 55.0
+- name: camera_2
+  X_WC:
+    translation: [0.025735931, -0.424264069, 0.55]
+    rpy_deg: [-132.510447078, 0.0, -45.0]
+  width: 320
+  height: 240
+  fov_y_deg: 55.0
+- name: camera_3
+  X_WC:
+    translation: [0.874264069, -0.424264069, 0.55]
+    rpy_deg: [-132.510447078, 0.0, 45.0]
+  width: 320
+  height: 240
+  fov_y_deg: 55.0
