@@ -76,3 +76,24 @@ def test_plan_round_trips_through_json(teaser_plan, tmp_path):
     assert again.success and [s.kind for s in again.steps] == [s.kind for s in plan.steps]
     np.testing.assert_allclose(again.steps[0].X_WO, plan.steps[0].X_WO, atol=1e-6)
     np.testing.assert_allclose(again.steps[-1].trajectory.q, plan.steps[-1].trajectory.q, atol=1e-6)
+
+
+def test_every_trajectory_passes_the_dense_collision_recheck(teaser_plan):
+    from regrasp_tamp.plan_check import recheck_plan
+
+    scene, plan = teaser_plan
+    assert recheck_plan(plan, scene) == []
+
+
+def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
+    import dataclasses
+
+    from regrasp_tamp.plan_check import recheck_plan
+
+    scene, plan = teaser_plan
+    first = plan.steps[0]  # the held spoon's transfer: drive the arm down through the table
+    q = first.trajectory.q.copy()
+    q[len(q) // 3:len(q) // 2, 1] += 0.9
+    bad = dataclasses.replace(first, trajectory=dataclasses.replace(first.trajectory, q=q))
+    problems = recheck_plan(dataclasses.replace(plan, steps=(bad, *plan.steps[1:])), scene)
+    assert problems and problems[0].startswith("step 1")
