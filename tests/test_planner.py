@@ -97,3 +97,14 @@ def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
     bad = dataclasses.replace(first, trajectory=dataclasses.replace(first.trajectory, q=q))
     problems = recheck_plan(dataclasses.replace(plan, steps=(bad, *plan.steps[1:])), scene)
     assert problems and problems[0].startswith("step 1")
+
+
+def test_plan_is_reproducible_under_a_seed(teaser_plan):
+    scene, plan = teaser_plan
+    again = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)
+    assert [(s.kind, s.object_name, s.support) for s in again.steps] == \
+        [(s.kind, s.object_name, s.support) for s in plan.steps]
+    for a, b in zip(again.steps, plan.steps):
+        np.testing.assert_allclose(a.X_WO, b.X_WO, atol=1e-9)
+        np.testing.assert_allclose(a.grasp.p_Op, b.grasp.p_Op, atol=1e-9)
+        np.testing.assert_allclose(a.trajectory.q[-1], b.trajectory.q[-1], atol=1e-6)
