@@ -21,7 +21,7 @@ from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
 from regrasp_tamp.placement.data import GROUND, PlacementDataset
 from regrasp_tamp.placement.geometry import translation, yaw_matrix
-from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, PlacementSamples, check_cloud, keep
+from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, keep
 from regrasp_tamp.stability import BulletOracle, pose_change
 
 
@@ -31,8 +31,7 @@ class AnalyticSampler:
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
-        obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
-        sup = check_cloud(support_points, "support cloud", MIN_OBJECT_POINTS)
+        obj, sup = check_clouds(object_points, support_points)
         rng = np.random.default_rng(seed)
         start = time.perf_counter()
         hull = trimesh.convex.convex_hull(obj)

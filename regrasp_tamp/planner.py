@@ -28,7 +28,7 @@ from regrasp_tamp.grasping import grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
-from regrasp_tamp.scene import Grasp, Scene
+from regrasp_tamp.scene import Scene
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
@@ -350,4 +350,4 @@ def _observe(scene: Scene, clouds_W: dict | None) -> tuple[dict, dict]:
     return observed, clouds_W
 
 
-__all__ = ["Edge", "Grasp", "PlannerConfig", "solve_regrasp"]
+__all__ = ["Edge", "PlannerConfig", "solve_regrasp"]

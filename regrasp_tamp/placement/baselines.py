@@ -11,7 +11,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.placement.geometry import cloud_centre, translation
-from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, MIN_SUPPORT_POINTS, PlacementSamples, check_cloud, keep
+from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, keep
 
 
 class RandomSampler:
@@ -20,8 +20,7 @@ class RandomSampler:
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
-        obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
-        sup = check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS)
+        obj, sup = check_clouds(object_points, support_points)
         rng = np.random.default_rng(seed)
         start = time.perf_counter()
         c_o, c_s = obj.mean(axis=0), cloud_centre(sup)
@@ -39,8 +38,7 @@ class HeuristicSampler:
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
-        obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
-        sup = check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS)
+        obj, sup = check_clouds(object_points, support_points)
         rng = np.random.default_rng(seed)
         start = time.perf_counter()
         c_o, c_s = obj.mean(axis=0), cloud_centre(sup)

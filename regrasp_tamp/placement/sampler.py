@@ -50,6 +50,12 @@ def check_cloud(points, what: str, min_points: int) -> np.ndarray:
     return points
 
 
+def check_clouds(object_points, support_points) -> tuple[np.ndarray, np.ndarray]:
+    """Both input clouds of a sampler, checked (see `check_cloud`)."""
+    return (check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS),
+            check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS))
+
+
 def keep(all_T: np.ndarray, all_s: np.ndarray, threshold: float, timings: dict) -> PlacementSamples:
     order = np.argsort(-all_s, kind="stable")
     kept = order[all_s[order] > threshold]
@@ -94,8 +100,7 @@ class PlacementSampler:
     @torch.no_grad()
     def _sample(self, object_points, support_points, num_samples: int, threshold: float,
                 seed: int) -> PlacementSamples:
-        obj = check_cloud(object_points, "object cloud", MIN_OBJECT_POINTS)
-        sup = check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS)
+        obj, sup = check_clouds(object_points, support_points)
         if num_samples < 1:
             raise ValueError(f"num_samples must be positive, got {num_samples}")
         rng = np.random.default_rng(seed)
