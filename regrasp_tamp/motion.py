@@ -174,6 +174,9 @@ def recheck_trajectory(world: CollisionWorld, trajectory: Trajectory, config: Mo
     config = config or MotionConfig()
     radii, step = world.sweep_radii(), config.recheck_step_m
     t0, t1 = trajectory.start_time(), trajectory.end_time()
+    if not np.isfinite(t1 - t0):  # Toppra can return an unbounded parameterisation
+        return Recheck(False, 0, float("inf"), float("inf"), float("inf"), None,
+                       f"trajectory duration is not finite ({t1 - t0})")
     times = np.linspace(t0, t1, max(2, int((t1 - t0) / 0.01) + 1))
     qs = trajectory.vector_values(times).T
     for _ in range(4):
