@@ -37,11 +37,14 @@ def recheck_plan(plan: Plan, scene: Scene, step_m: float = STEP_M) -> list[str]:
         closed = opening <= step.grasp.width + 1e-4
         fingers_still = np.concatenate([[True], np.abs(np.diff(opening)) <= 1e-9])
         height = np.array([world.X_WG(qi)[2, 3] for qi in q])
-        if closed.any():  # where the object touches its support: at the first (pick) or last (place) closed sample
+        clear_of_support = np.ones(len(q), dtype=bool)
+        if closed.any():  # the object touches its support at the first (pick) or last (place) closed sample
             contact = np.flatnonzero(closed)[0 if step.kind == "pick" else -1]
-            clear_of_support = height > height[contact] + tolerance
-        else:
-            clear_of_support = np.ones(len(q), dtype=bool)
+            direction = 1 if step.kind == "pick" else -1
+            i = contact
+            while 0 <= i < len(q) and closed[i] and height[i] <= height[contact] + tolerance:
+                clear_of_support[i] = False  # only the samples next to the contact, not any low sample
+                i += direction
         held = HeldObject(step.object_name, step.grasp)
         for mask, in_hand in ((~closed & fingers_still, None), (closed & clear_of_support, held)):
             for start, end in _runs(mask):

@@ -91,9 +91,9 @@ def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
     from regrasp_tamp.plan_check import recheck_plan
 
     scene, plan = teaser_plan
-    first = plan.steps[0]  # the held spoon's transfer: drive the arm down through the table
+    first = plan.steps[0]  # the held spoon's transfer: swing the upper arm down through the table
     q = first.trajectory.q.copy()
-    q[len(q) // 3:len(q) // 2, 1] += 0.9
+    q[len(q) // 3:len(q) // 2, 1:3] = [0.5, 0.0]
     bad = dataclasses.replace(first, trajectory=dataclasses.replace(first.trajectory, q=q))
     problems = recheck_plan(dataclasses.replace(plan, steps=(bad, *plan.steps[1:])), scene)
     assert problems and problems[0].startswith("step 1")
