@@ -39,14 +39,14 @@ SUPPORT_CLEARANCE_SCALE_M = 0.02
 
 @dataclass(frozen=True)
 class GripperGeometry:
-    """Gripper boxes in the grasp frame G, as in sdf/gripper.sdf (G is 0.09 m from the flange)."""
+    """Gripper boxes in the grasp frame G, as in sdf/gripper.sdf (G is 0.10 m from the flange, 5 mm inside the fingertips)."""
 
     max_opening_m: float = GRIPPER_MAX_OPENING_M
     finger_thickness_m: float = 0.012  # along x_G
     finger_width_m: float = 0.022  # along y_G
-    finger_z_range_m: tuple[float, float] = (-0.045, 0.015)  # along z_G, relative to G
+    finger_z_range_m: tuple[float, float] = (-0.055, 0.005)  # along z_G, relative to G
     palm_size_m: tuple[float, float] = (0.13, 0.05)  # along x_G, y_G
-    palm_z_range_m: tuple[float, float] = (-0.09, -0.045)
+    palm_z_range_m: tuple[float, float] = (-0.1, -0.055)
 
     def corners_G(self, opening_m: float) -> np.ndarray:
         """Corners (24, 3) of the palm's and the two fingers' boxes, fingers `opening_m` apart, in G."""
