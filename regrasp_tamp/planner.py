@@ -40,7 +40,7 @@ class PlannerConfig:
     max_depth: int = 3  # pick-and-place edges before the final pick
     num_samples: int = 32  # placement proposals per (object, support) query
     threshold: float = 0.8
-    placements_per_support: int = 6
+    placements_per_support: int = 12
     grasps_per_edge: int = 24  # grasp candidates screened for one edge
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     motion_time_limit_s: float = 5.0
