@@ -20,11 +20,14 @@ TABLE_PATCH_M = 0.4  # the ground patch the placement networks were trained with
 TABLE_PATCH_POINTS = 1024
 
 
+STAGES = ("perception", "placement_sampling", "grasps", "nodes", "edges", "search", "motion")
+
+
 class StageTimer:
-    """Wall time per planner stage, accumulated."""
+    """Wall time per planner stage, accumulated (every stage listed, 0 when unused)."""
 
     def __init__(self):
-        self.seconds: dict[str, float] = defaultdict(float)
+        self.seconds: dict[str, float] = defaultdict(float, dict.fromkeys(STAGES, 0.0))
 
     def time(self, stage: str):
         timer = self
