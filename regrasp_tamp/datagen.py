@@ -32,7 +32,7 @@ from regrasp_tamp.placement.data import (
     pair_key,
     write_manifest,
 )
-from regrasp_tamp.stability import BulletOracle, Dynamics
+from regrasp_tamp.stability import Dynamics, bullet_oracle
 
 NUM_VIEWS = 4
 NUM_POINTS = 1024
@@ -106,16 +106,6 @@ def _resample(points: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarra
 # ---- one pair ------------------------------------------------------------------------------
 
 
-_ORACLE: BulletOracle | None = None
-
-
-def _oracle() -> BulletOracle:
-    global _ORACLE
-    if _ORACLE is None:
-        _ORACLE = BulletOracle()
-    return _ORACLE
-
-
 def random_start_pose(obj: Asset, support: Asset | None, rng: np.random.Generator) -> np.ndarray:
     X = np.eye(4)
     X[:3, :3] = Rotation.random(random_state=rng).as_matrix()
@@ -151,7 +141,7 @@ def perturb_pose(obj: Asset, X: np.ndarray, rng: np.random.Generator, config: Da
 def generate_pair(object_name: str, support_name: str, seed: int, config: DatagenConfig = DatagenConfig()) -> PairData:
     """Label poses of one pair; a pure function of (pair, seed, config)."""
     rng = np.random.default_rng([seed, zlib.crc32(pair_key(object_name, support_name).encode())])
-    oracle = _oracle()
+    oracle = bullet_oracle()  # one per worker process
     obj = get_asset(object_name)
     support = None if support_name == GROUND else get_asset(support_name)
     poses, stable, reasons, sources, contacts = [], [], [], [], []

@@ -39,7 +39,8 @@ SUPPORT_CLEARANCE_SCALE_M = 0.02
 
 @dataclass(frozen=True)
 class GripperGeometry:
-    """Gripper boxes in the grasp frame G, as in sdf/gripper.sdf (G is 0.10 m from the flange, 5 mm inside the fingertips)."""
+    """Gripper boxes in the grasp frame G, as in sdf/gripper.sdf (G: 0.10 m from the flange, 5 mm inside
+    the fingertips)."""
 
     max_opening_m: float = GRIPPER_MAX_OPENING_M
     finger_thickness_m: float = 0.012  # along x_G

@@ -35,7 +35,7 @@ class SceneGenConfig:
 
 def _resting_pose(name: str, rng: np.random.Generator, upright: bool) -> np.ndarray:
     """A stable resting pose on the ground (frame at the origin), found by a physics drop."""
-    from regrasp_tamp.stability import BulletOracle
+    from regrasp_tamp.stability import bullet_oracle
 
     asset = get_asset(name)
     X = np.eye(4)
@@ -43,16 +43,7 @@ def _resting_pose(name: str, rng: np.random.Generator, upright: bool) -> np.ndar
         X[:3, :3] = Rotation.random(random_state=rng).as_matrix()
     lowest = (asset.mesh.vertices @ X[:3, :3].T)[:, 2].min()
     X[2, 3] = 0.01 - lowest
-    return _oracle(BulletOracle).drop(asset, None, X)
-
-
-_ORACLES: dict = {}
-
-
-def _oracle(cls):
-    if cls not in _ORACLES:
-        _ORACLES[cls] = cls()
-    return _ORACLES[cls]
+    return bullet_oracle().drop(asset, None, X)
 
 
 def _place(rest: np.ndarray, xy, yaw: float) -> np.ndarray:

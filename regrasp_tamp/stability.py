@@ -216,7 +216,8 @@ class BulletOracle:
         X_WI[:3, :3], X_WI[:3, 3] = Rotation.from_quat(quaternion).as_matrix(), position
         return X_WI @ np.linalg.inv(X_OI)
 
-    def _simulate(self, bodies: list[int], watch: int) -> tuple[float, bool]:
+    def _simulate(self, watch: int) -> tuple[float, bool]:
+        """Step until `watch` settles or the simulated-time limit; (simulated time, settled)."""
         c = self.config
         t, still = 0.0, 0
         while t < c.max_sim_time_s:
@@ -239,7 +240,7 @@ class BulletOracle:
             return self._settled[key]
         self._world(dynamics)
         body = self._create(support, np.eye(4), dynamics)
-        self._simulate([body], body)
+        self._simulate(body)
         X_WS = self._pose(body, self._principal(support))
         self.pb.removeBody(body, physicsClientId=self.client)
         if key is not None:
@@ -259,7 +260,7 @@ class BulletOracle:
         support_body = self._create(support, X_WS, dynamics) if support is not None else None
         body = self._create(obj, X_WS @ X_SO_start, dynamics)
         try:
-            self._simulate([body], body)
+            self._simulate(body)
             X_WS_rest = self._pose(support_body, self._principal(support)) if support is not None else X_WS
             return np.linalg.inv(X_WS_rest) @ self._pose(body, self._principal(obj))
         finally:
@@ -287,7 +288,7 @@ class BulletOracle:
                     depth = max([depth] + [-p[8] for p in points])
             if depth > c.penetration_tol_m:
                 return StabilityResult(False, "penetration", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
-            sim_time, settled = self._simulate(bodies, body)
+            sim_time, settled = self._simulate(body)
             X_WO_rest = self._pose(body, self._principal(obj))
             X_WS_rest = self._pose(support_body, self._principal(support)) if support is not None else X_WS
             on_support = self.pb.getContactPoints(body, support_body, physicsClientId=self.client) \
@@ -306,7 +307,8 @@ class BulletOracle:
 
 
 @functools.cache
-def _bullet_oracle() -> BulletOracle:
+def bullet_oracle() -> BulletOracle:
+    """The process's shared PyBullet oracle."""
     return BulletOracle()
 
 
@@ -319,7 +321,7 @@ def check_placement(object_name: str, support_name: str, X_SO: np.ndarray, *, en
     obj = get_asset(object_name)
     support = None if support_name == GROUND else get_asset(support_name)
     if engine == "bullet":
-        return _bullet_oracle().check(obj, support, X_SO, dynamics)
+        return bullet_oracle().check(obj, support, X_SO, dynamics)
     if engine == "drake":
         from regrasp_tamp.stability_drake import DrakeOracle
 
