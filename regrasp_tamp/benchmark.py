@@ -16,6 +16,7 @@ from tqdm import tqdm
 
 from regrasp_tamp.paths import REPO_ROOT
 from regrasp_tamp.scene import Scene
+from regrasp_tamp.streams import STAGES
 
 BENCH_SCENES_DIR = REPO_ROOT / "benchmarks" / "scenes"
 BENCH_SEED = 2021
@@ -74,7 +75,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
             "mean_placements": round(float(np.mean([r["placements"] for r in ok])), 2) if ok else 0.0,
             "median_stage_times_s": {
                 stage: round(float(np.median([r["stage_times_s"].get(stage, 0.0) for r in mine])), 3)
-                for stage in ("perception", "placement_sampling", "grasps", "nodes", "edges", "search", "motion")},
+                for stage in STAGES},
         }
         if execute:
             summary[method]["executed_success_rate"] = round(

@@ -197,13 +197,19 @@ def cmd_check_placement(args) -> int:
 
 
 def cmd_train(args) -> int:
-    from regrasp_tamp.placement.train import TrainConfig, train
+    from regrasp_tamp.placement.train import TrainConfig, classifier_loss_weights, train
 
     defaults = {"proposal": 8, "classifier": 32}
     config = TrainConfig(steps=args.steps, minutes=args.minutes, batch=args.batch or defaults[args.kind],
                          seed=args.seed, threads=args.threads, checkpoint_every=args.checkpoint_every)
     out = args.out or f"models/{args.kind}.pt"
-    info = train(args.kind, args.data, out, config, test_data=args.test_data)
+    model_config = None
+    if args.losses != "all":
+        if args.kind != "classifier":
+            print("error: --losses applies to the classifier only", file=sys.stderr)
+            return 2
+        model_config = {"loss_weights": classifier_loss_weights(args.losses)}
+    info = train(args.kind, args.data, out, config, model_config=model_config, test_data=args.test_data)
     print(f"trained {args.kind}: {info['steps']} steps in {info['wall_time_s'] / 60:.1f} min -> {out}; "
           f"held-out {info['metrics']}")
     return 0
@@ -255,7 +261,8 @@ def cmd_eval(args) -> int:
 
     methods = [m.strip() for m in args.methods.split(",")]
     result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
-                                point_noise_m=args.point_noise_mm / 1000.0)
+                                point_noise_m=args.point_noise_mm / 1000.0, mask_error_m=args.mask_error_mm / 1000.0,
+                                models_dir=args.models)
     if args.json:
         _print_json(result, args.json)
     print(f"{'method':20s} accuracy diversity kept  time/sample()")
@@ -382,6 +389,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--checkpoint-every", type=int, default=200)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--losses", choices=("stable", "stable+contact", "stable+contact+offset", "all"), default="all",
+                   help="classifier loss terms (the paper's Table A1 ablation; default all, with the variance term)")
     p.set_defaults(func=cmd_train)
 
     p = sub.add_parser("solve", help="plan a regrasp for a scene")
@@ -411,9 +420,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--split", choices=("train", "test"), default="test")
     p.add_argument("--data", metavar="DIR", help="dataset folder (default data/SPLIT)")
     p.add_argument("--methods", default="learned,random,heuristic,analytic",
-                   help="comma-separated: learned, learned-no-cem, learned-paper-cem, random, heuristic, analytic")
+                   help="comma-separated: learned, learned-no-cem, learned-paper-cem, learned-turns, random, "
+                        "heuristic, analytic")
     p.add_argument("--limit", type=int, metavar="N", help="only the first N pairs")
     p.add_argument("--point-noise-mm", type=float, default=0.0, help="Gaussian noise on both clouds (mm)")
+    p.add_argument("--mask-error-mm", type=float, default=0.0,
+                   help="segmentation error on both clouds: > 0 grows the masks, < 0 shrinks them (mm)")
+    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_eval)

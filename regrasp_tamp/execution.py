@@ -41,6 +41,7 @@ from regrasp_tamp.plan import Plan, Step
 from regrasp_tamp.robot import ur5_model
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.station import GRIPPER_JOINTS, Station, StationConfig, build_station
+from regrasp_tamp.visualization import record_step_labels
 
 CLOSED_TOL_M = 1e-3  # a planned opening within this of the grasp width means "closed on the object"
 
@@ -457,6 +458,8 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
         return result(True, "", records, achieved, errors, sim_time)
     finally:
         if meshcat is not None:
+            record_step_labels(meshcat, plan.step_labels(), list(timeline.starts), context.get_time(),
+                               cache_dir() / "labels")
             meshcat.StopRecording()
             meshcat.PublishRecording()
 

@@ -6,8 +6,8 @@ A grasping operation (object at X_WO, grasp G): the hand is empty and open (`app
    included (the open fingers must straddle it).
 2. Approach: pre-grasp at X_WG translated by -`approach_offset_m` along z_G; the joint-space
    segment pre-grasp -> grasp is checked densely and must track the straight line.
-3. Closing: the fingers, at the grasp configuration, are checked at every millimetre from open down
-   to the grasp width plus `finger_clearance_m` per side: nothing may be met before the contacts.
+3. Closing: the fingers, at the grasp configuration, are checked every 2 mm from open down to just
+   above the grasp width plus `finger_clearance_m` per side: nothing may be met before the contacts.
 4. Lift (retreat with the object): G raised by `lift_m` along +z_W (a retreat along -z_G would drag
    a side-grasped object across its support). The robot is checked over the whole segment without
    the object; the object, attached to the gripper, over the part where it has risen by at least
@@ -15,8 +15,8 @@ A grasping operation (object at X_WO, grasp G): the hand is empty and open (`app
 
 A placement operation (object held with grasp G, placed at X_WO'): the mirror image. The place
 configuration puts G at X_WO' X_OG (no flip: the object turns with G); the descent from `lift_m`
-above is checked like the lift; then the fingers open (checked every millimetre, the object now in
-the scene at X_WO'), and the gripper retreats by `approach_offset_m` along -z_G.
+above is checked like the lift; then the fingers open (checked at the closing check's openings, the
+object now in the scene at X_WO'), and the gripper retreats by `approach_offset_m` along -z_G.
 """
 
 from __future__ import annotations
@@ -197,6 +197,13 @@ class OperationChecker:
             raise _Fail(failure, f"{what} collides {k}/{len(samples) - 1} of the way: "
                                  f"{self.world.describe_collision(samples[k])}")
 
+    def _free_finger_widths(self, grasp: Grasp, step_m: float = 0.002) -> np.ndarray:
+        """Openings, widest last, at which the fingers must be clear of everything when closing on or
+        releasing `grasp`: every `step_m` above its width plus `finger_clearance_m` per side (the same
+        set for picking and placing) up to the open hand."""
+        cfg = self.config
+        return np.arange(cfg.approach_opening_m, grasp.width + 2 * cfg.finger_clearance_m, -step_m)[::-1]
+
     def _check_fingers(self, q: np.ndarray, widths: np.ndarray, failure: OperationFailure, what: str) -> None:
         for width in widths:
             self.world.set_gripper_opening(float(width))
@@ -232,7 +239,7 @@ class OperationChecker:
                 samples, _ = self._line_samples(q["pre"], q["grasp"], OperationFailure.APPROACH_IN_COLLISION,
                                                 "approach")
                 self._check_samples(samples, OperationFailure.APPROACH_IN_COLLISION, "approach")
-                closing = np.arange(cfg.approach_opening_m, grasp.width + 2 * cfg.finger_clearance_m, -0.002)
+                closing = self._free_finger_widths(grasp)[::-1]
                 self._check_fingers(q["grasp"], closing, OperationFailure.FINGERS_BLOCKED, "closing fingers")
                 # The robot alone over the whole lift, then the object too once it is off its support.
                 world.set_held(HeldObject(name, grasp), attached=False)
@@ -325,7 +332,7 @@ class OperationChecker:
                                     off_support)
                 world.set_held(None)
                 world.set_arrangement({name: X_WO})
-                opening = np.arange(grasp.width + 2 * cfg.finger_clearance_m, cfg.approach_opening_m + 1e-9, 0.002)
+                opening = self._free_finger_widths(grasp)
                 self._check_fingers(q["place"], opening, OperationFailure.RELEASE_IN_COLLISION, "opening fingers")
                 world.set_gripper_opening(cfg.approach_opening_m)
                 X_ret = X_WG.copy()

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import trimesh
+from scipy.spatial import ConvexHull
 from tqdm import tqdm
 
 from regrasp_tamp.assets.library import get_asset
@@ -58,9 +59,32 @@ class Observation:
     X_WS: np.ndarray  # where the support is
 
 
+def mask_error(points_W: np.ndarray, error_m: float, rng: np.random.Generator, ground_z: float = 0.0) -> np.ndarray:
+    """A segmentation error on a cloud of something resting on the ground, as a top-down camera's
+    mask grown (error_m > 0) or shrunk (< 0) by |error_m| would make it: growing adds ground points
+    in a ring that wide around the footprint (the cloud's xy hull), at the cloud's point density;
+    shrinking drops the points within |error_m| of the footprint's edge."""
+    if error_m == 0.0:
+        return points_W
+    hull = ConvexHull(points_W[:, :2])
+    normals, offsets = hull.equations[:, :2], hull.equations[:, 2]  # n . xy + c <= 0 inside, |n| = 1
+    def edge_distance(xy):  # > 0 outside the footprint, < 0 inside
+        return (xy @ normals.T + offsets).max(axis=1)
+    if error_m < 0:
+        kept = points_W[edge_distance(points_W[:, :2]) < error_m]
+        return kept if len(kept) else points_W[:1]
+    lo, hi = points_W[:, :2].min(axis=0) - error_m, points_W[:, :2].max(axis=0) + error_m
+    density = len(points_W) / max(hull.volume, 1e-6)  # points per m^2 of footprint (2-D hull: volume = area)
+    box = rng.uniform(lo, hi, (int(density * np.prod(hi - lo)), 2))
+    d = edge_distance(box)
+    ring = box[(d > 0) & (d <= error_m)]
+    return np.concatenate([points_W, np.column_stack([ring, np.full(len(ring), ground_z)])])
+
+
 def observe_pair(dataset: PlacementDataset, object_name: str, support_name: str, point_noise_m: float = 0.0,
-                 seed: int = 0) -> Observation:
-    """The test scene of one pair, deterministic from (pair, seed)."""
+                 seed: int = 0, mask_error_m: float = 0.0) -> Observation:
+    """The test scene of one pair, deterministic from (pair, seed); optional point noise and
+    segmentation error (`mask_error`) on both clouds."""
     rng = np.random.default_rng([seed, zlib.crc32(f"{object_name}|{support_name}".encode())])
     resting_key = f"{object_name}__{GROUND}"
     X_WO = np.eye(4)
@@ -74,6 +98,7 @@ def observe_pair(dataset: PlacementDataset, object_name: str, support_name: str,
     p_O, p_S = dataset.views(object_name)[0], dataset.views(support_name)[1 % len(dataset.views(support_name))]
     obj = p_O @ X_WO[:3, :3].T + X_WO[:3, 3]
     sup = p_S @ X_WS[:3, :3].T + X_WS[:3, 3]
+    obj, sup = mask_error(obj, mask_error_m, rng), mask_error(sup, mask_error_m, rng)
     if point_noise_m > 0:
         obj = obj + rng.normal(0, point_noise_m, obj.shape)
         sup = sup + rng.normal(0, point_noise_m, sup.shape)
@@ -99,8 +124,9 @@ def _differ(a: np.ndarray, b: np.ndarray, dt: float, dr: float) -> bool:
 
 
 def evaluate_pair(sampler, dataset: PlacementDataset, oracle: BulletOracle, object_name: str, support_name: str,
-                  num_samples: int = 128, threshold: float = 0.8, seed: int = 0, point_noise_m: float = 0.0) -> dict:
-    obs = observe_pair(dataset, object_name, support_name, point_noise_m, seed)
+                  num_samples: int = 128, threshold: float = 0.8, seed: int = 0, point_noise_m: float = 0.0,
+                  mask_error_m: float = 0.0) -> dict:
+    obs = observe_pair(dataset, object_name, support_name, point_noise_m, seed, mask_error_m)
     start = time.perf_counter()
     out = sampler.sample(obs.object_points_W, obs.support_points_W, num_samples=num_samples, threshold=threshold,
                          seed=seed)
@@ -123,42 +149,54 @@ def category_pair(object_name: str, support_name: str) -> str:
     return f"{support_name.rsplit('_', 1)[0]}-{object_name.rsplit('_', 1)[0]}"
 
 
-LEARNED_CEM_VARIANTS = {
-    "learned": None,  # the default CEMConfig
-    "learned-no-cem": {"iterations": 0},
-    "learned-paper-cem": {"population": 4, "elites": 2, "iterations": 1, "std_translation_m": 0.01,
-                          "std_rotation_rad": 0.01, "refine_top_k": None},  # the released code's CEM
+LEARNED_VARIANTS = {  # the shipped sampler with CEM settings / input turns changed (defaults where absent)
+    "learned": {},
+    "learned-no-cem": {"cem": {"iterations": 0}},
+    "learned-paper-cem": {"cem": {"population": 4, "elites": 2, "iterations": 1, "std_translation_m": 0.01,
+                                  "std_rotation_rad": 0.01, "refine_top_k": None}},  # the released code's CEM
+    "learned-turns": {"input_turns": 6},  # the object shown to the generator in 6 turns (the planner's)
 }
 BASELINES = {"random": RandomSampler, "heuristic": HeuristicSampler, "analytic": AnalyticSampler}
 
 
-def make_samplers(methods: list[str]) -> dict:
+def make_samplers(methods: list[str], models_dir: str | None = None) -> dict:
     from regrasp_tamp.placement.cem import CEMConfig
     from regrasp_tamp.placement.sampler import PlacementSampler
 
-    unknown = [m for m in methods if m not in LEARNED_CEM_VARIANTS and m not in BASELINES]
+    unknown = [m for m in methods if m not in LEARNED_VARIANTS and m not in BASELINES]
     if unknown:
-        raise ValueError(f"unknown method(s) {unknown}; choose from {[*LEARNED_CEM_VARIANTS, *BASELINES]}")
-    learned = PlacementSampler.load() if any(m in LEARNED_CEM_VARIANTS for m in methods) else None
-    return {m: learned.with_cem(CEMConfig(**(LEARNED_CEM_VARIANTS[m] or {}))) if m in LEARNED_CEM_VARIANTS
-            else BASELINES[m]() for m in methods}
+        raise ValueError(f"unknown method(s) {unknown}; choose from {[*LEARNED_VARIANTS, *BASELINES]}")
+    learned = None
+    if any(m in LEARNED_VARIANTS for m in methods):
+        learned = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
+    out = {}
+    for m in methods:
+        if m in BASELINES:
+            out[m] = BASELINES[m]()
+            continue
+        variant = LEARNED_VARIANTS[m]
+        out[m] = learned.with_cem(CEMConfig(**variant.get("cem", {}))).with_input_turns(
+            variant.get("input_turns", learned.input_turns))
+    return out
 
 
 def evaluate_placement(dataset_dir: str, methods: list[str], limit: int | None = None, seed: int = 0,
-                       point_noise_m: float = 0.0, include_ground: bool = False) -> dict:
-    """Rows per (pair, method) and a summary per method and per category pair."""
+                       point_noise_m: float = 0.0, include_ground: bool = False, mask_error_m: float = 0.0,
+                       models_dir: str | None = None) -> dict:
+    """Rows per (pair, method) and a summary per method and per category pair (`models_dir`: the
+    learned sampler's weights, default models/)."""
     dataset = PlacementDataset(dataset_dir)
     pairs = [dataset.pair(k) for k in dataset.pairs]
     pairs = [(p.object_name, p.support_name) for p in pairs if include_ground or p.support_name != GROUND]
     if limit:
         pairs = pairs[:limit]
-    samplers = make_samplers(methods)
+    samplers = make_samplers(methods, models_dir)
     oracle = BulletOracle()
     rows = []
     for object_name, support_name in tqdm(pairs, desc="eval placement", unit="pair"):
         for method, sampler in samplers.items():
             row = evaluate_pair(sampler, dataset, oracle, object_name, support_name, seed=seed,
-                                point_noise_m=point_noise_m)
+                                point_noise_m=point_noise_m, mask_error_m=mask_error_m)
             rows.append({"pair": f"{object_name}__{support_name}", "category_pair": category_pair(object_name,
                                                                                              support_name),
                          "method": method, **row})

@@ -119,13 +119,17 @@ class Plan:
         """Intermediate placements: how many times an object was put down."""
         return sum(step.kind == "place" for step in self.steps)
 
+    def step_labels(self) -> list[str]:
+        """"2/5 place spoon on mug" for every step."""
+        return [f"{i}/{len(self.steps)} {step.describe()}" for i, step in enumerate(self.steps, start=1)]
+
     def summary_lines(self) -> list[str]:
         if not self.success:
             return [f"no plan for '{self.scene}': {self.reason}"]
         lines = [f"plan for '{self.scene}': {len(self.steps)} steps "
                  f"({self.num_placements} placements), {self.timings_s.get('total', 0.0):.1f} s"]
-        for i, step in enumerate(self.steps, start=1):
-            lines.append(f"  {i}/{len(self.steps)} {step.describe()} ({step.trajectory.duration:.1f} s motion)")
+        for label, step in zip(self.step_labels(), self.steps):
+            lines.append(f"  {label} ({step.trajectory.duration:.1f} s motion)")
         return lines
 
     def to_dict(self) -> dict:

@@ -21,14 +21,17 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
-from regrasp_tamp.grasping import grasps_match
+from regrasp_tamp.contact import settle
+from regrasp_tamp.grasping import X_OG_from_grasp, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
+from regrasp_tamp.placement.geometry import yaw_matrix
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
-from regrasp_tamp.scene import Scene
+from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
@@ -41,8 +44,14 @@ class PlannerConfig:
     num_samples: int = 32  # placement proposals per (object, support) query
     threshold: float = 0.8
     placements_per_support: int = 12
-    grasps_per_edge: int = 24  # grasp candidates screened for one edge
+    grasps_per_edge: int = 48  # grasp candidates screened for one edge
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
+    table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
+    distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
+    certify_placements: bool = True  # physics-check each placement before its edge is built (`certified`)
+    max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
+    resting_views: int = 6  # resting orientations of a hull tried as sampler views (see `views`)
+    min_approach_down: float = 0.3  # ... when the constraining grasp's approach has z_W below minus this
     motion_time_limit_s: float = 5.0
 
 
@@ -71,8 +80,10 @@ class _Search:
         self.nodes: dict[int, Node] = {}
         self.edges: dict[int, Edge] = {}  # child id -> the edge that made it
         self.dead: set[int] = set()
-        self.goal_ops: dict[int, GraspOperation] = {}
+        self._picks: dict[tuple[int, str], list[GraspOperation]] = {}
+        self._resting: dict[str, list[np.ndarray]] = {}
         self.expanded = 0
+        self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
 
@@ -132,12 +143,21 @@ class _Search:
         if node.depth >= self.config.max_depth:
             return
         for mover in self.movers(node, target_only):
-            X_now = self.world_pose(node, mover)
+            views = self.views(node, mover)
             for support, cloud in self.supports_for(node, mover):
                 if time.perf_counter() > self.deadline:
                     return
-                candidates = self.placements.placements(mover, X_now, support, cloud)
-                for placement in candidates[: self.config.placements_per_support]:
+                sampled = [p for X_view in views for p in _distinct(
+                    self.placements.placements(mover, X_view, support, cloud), self.config.distinct_proposals)]
+                taken = 0
+                for placement in self.candidates(node, mover, sampled):
+                    if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
+                        break
+                    if self.config.certify_placements:
+                        placement = self.certified(node, placement)
+                        if placement is None:
+                            continue
+                    taken += 1
                     edge = self.make_edge(node, mover, placement)
                     if edge is None:
                         continue
@@ -150,31 +170,134 @@ class _Search:
                     self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
                     yield child
 
+    def constraining_grasp(self, node: Node, mover: str) -> Grasp | None:
+        """The grasp a placement of `mover` should suit: the held grasp for the object in the hand (it
+        leaves the hand only in a placement that suits it), the target grasp for the target (a goal
+        needs one), none for the others (any of their grasps will do)."""
+        if node.held == mover:
+            return node.held_grasp
+        return self.scene.target_grasp if mover == self.target else None
+
+    def views(self, node: Node, mover: str) -> list[np.ndarray]:
+        """Poses X_WO in which the mover's cloud is shown to the placement sampler. Where it is; and,
+        when a grasp constrains its placement, turned so that grasp approaches straight down, and
+        turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
+        from above. (Samplers mostly keep the orientation they are shown; a grasp on a table-top
+        object must come from above.)"""
+        X_now = self.world_pose(node, mover)
+        grasp = self.constraining_grasp(node, mover)
+        if grasp is None:
+            return [X_now]
+        X_OG = X_OG_from_grasp(grasp)
+        views = [X_now, approach_down(X_now, X_OG)]
+        for R_WO in self.resting_orientations(mover):
+            if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
+                X = X_now.copy()
+                X[:3, :3] = R_WO
+                views.append(X)
+        return views
+
+    def resting_orientations(self, name: str) -> list[np.ndarray]:
+        """R_WO of the most probable resting orientations of the hull of `name`'s cloud on a plane."""
+        if name not in self._resting:
+            import trimesh
+
+            X_WO = self.placements.observed[name]
+            points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
+            transforms, probabilities = trimesh.poses.compute_stable_poses(trimesh.convex.convex_hull(points_O))
+            order = np.argsort(-np.asarray(probabilities))[: self.config.resting_views]
+            self._resting[name] = [np.asarray(transforms[k])[:3, :3] for k in order]
+        return self._resting[name]
+
+    def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
+        """The sampled placements settled into contact (`contact.settle`), each on the table turned
+        about z_W as well, ranked: those whose `constraining_grasp` screen passes first, then by score."""
+        with self.timer.time("nodes"):
+            asset = self.assets[mover]
+            r_mover = self.radius[mover]
+            table_z = float(self.scene.X_WT[2, 3])
+            out = []
+            for placement in sampled:
+                on_table = placement.support.startswith(TABLE)
+                X0 = placement.X_WO
+                others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
+                          and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
+                for X in _turned(X0, asset, self.config.table_yaws if on_table else 1):
+                    X = settle(asset, X, others, table_z)
+                    if X is not None:
+                        out.append(Placement(mover, placement.support, X, placement.score))
+        grasp = self.constraining_grasp(node, mover)
+        if grasp is None or not out:
+            return out
+        with self.timer.time("edges"):
+            self.set_world(node)
+            ok = [self.checker.screen_grasp(mover, grasp, p.X_WO) is None for p in out]
+        order = sorted(range(len(out)), key=lambda k: (not ok[k], -out[k].score))
+        return [out[k] for k in order]
+
+    def certified(self, node: Node, placement: Placement) -> Placement | None:
+        """The placement if it holds in physics (the dataset's PyBullet protocol, on the scene's
+        models); else, if the object comes to rest on the same support nearby (a tilted proposal
+        that falls flat), that resting pose once it passes the protocol itself; else None."""
+        from regrasp_tamp.stability import bullet_oracle
+
+        with self.timer.time("placement_check"):
+            support = placement.support.split("@")[0]
+            if support == TABLE:
+                X_WS = np.eye(4)
+                X_WS[2, 3] = float(self.scene.X_WT[2, 3])
+                support_asset = None
+            else:
+                X_WS = node.poses[support]
+                support_asset = get_asset(self.assets[support])
+            obj = get_asset(self.assets[placement.object_name])
+            result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO)
+            if result.stable:
+                return placement
+            if (result.reason not in ("toppled", "slid", "not_settled")
+                    or result.object_translation_m > self.config.max_settle_shift_m):
+                return None
+            if not bullet_oracle().check(obj, support_asset, result.X_SO_rest).stable:
+                return None
+            return Placement(placement.object_name, placement.support, X_WS @ result.X_SO_rest, placement.score)
+
     def world_pose(self, node: Node, name: str) -> np.ndarray:
         """Where `name` is at this node (the held object: in the hand at the start configuration)."""
         return self.placements.observed[name] if node.held == name else node.poses[name]
 
+    def picks(self, node: Node, mover: str) -> list[GraspOperation]:
+        """Valid grasping operations of `mover` where it rests at this node (computed once per node)."""
+        key = (node.id, mover)
+        if key not in self._picks:
+            with self.timer.time("edges"):
+                self.set_world(node)
+                X_from, ops = node.poses[mover], []
+                for candidate in self.grasps.candidates(mover)[: self.config.grasps_per_edge]:
+                    if time.perf_counter() > self.deadline:
+                        break
+                    if self.checker.screen_grasp(mover, candidate.grasp, X_from) is not None:
+                        continue
+                    op = self.checker.check_grasp(mover, candidate.grasp, X_WO=X_from)
+                    if op.success:
+                        ops.append(op)
+            self._picks[key] = ops
+        return self._picks[key]
+
     def make_edge(self, node: Node, mover: str, placement: Placement):
         """A valid (pick, place) pair moving `mover` to `placement`, or None."""
-        with self.timer.time("edges"):
-            self.set_world(node)
-            if node.held == mover:
+        if node.held == mover:
+            with self.timer.time("edges"):
+                self.set_world(node)
                 place = self.checker.check_place(mover, node.held_grasp, placement.X_WO)
-                return (None, place) if place.success else None
-            X_from = node.poses[mover]
-            for candidate in self.grasps.candidates(mover)[: self.config.grasps_per_edge]:
-                grasp = candidate.grasp
-                if self.checker.screen_grasp(mover, grasp, X_from) is not None:
-                    continue
-                if self.checker.screen_grasp(mover, grasp, placement.X_WO) is not None:
-                    continue
-                pick = self.checker.check_grasp(mover, grasp, X_WO=X_from)
-                if not pick.success:
+            return (None, place) if place.success else None
+        for pick in self.picks(node, mover):
+            with self.timer.time("edges"):
+                if self.checker.screen_grasp(mover, pick.grasp, placement.X_WO) is not None:
                     continue
                 self.set_world(node)
                 place = self.checker.check_place(mover, pick.grasp, placement.X_WO, q_ref=pick.q_lift)
-                if place.success:
-                    return pick, place
+            if place.success:
+                return pick, place
         return None
 
     # ---- plans ------------------------------------------------------------------------------
@@ -216,6 +339,49 @@ class _Search:
         return steps
 
 
+def _distinct(placements: list[Placement], limit: int, min_shift_m: float = 0.01,
+              min_turn_rad: float = 0.2) -> list[Placement]:
+    """Up to `limit` placements, best first, each farther than the thresholds from those kept."""
+    kept: list[Placement] = []
+    for p in placements:
+        if len(kept) >= limit:
+            break
+        if all(np.linalg.norm(p.X_WO[:3, 3] - k.X_WO[:3, 3]) > min_shift_m
+               or _angle(p.X_WO[:3, :3], k.X_WO[:3, :3]) > min_turn_rad for k in kept):
+            kept.append(p)
+    return kept
+
+
+def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
+    return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
+
+
+def _turned(X_WO: np.ndarray, asset: str, num: int) -> list[np.ndarray]:
+    """X_WO and its turns by 2 pi k / num about the vertical line through the object's centre of mass."""
+    p_WScm = X_WO[:3, :3] @ get_asset(asset).p_OScm + X_WO[:3, 3]
+    out = []
+    for k in range(num):
+        Y = yaw_matrix(2.0 * np.pi * k / num)
+        Y[:3, 3] = p_WScm - Y[:3, :3] @ p_WScm
+        out.append(Y @ X_WO)
+    return out
+
+
+def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
+    """X_WO turned about its origin by the smallest rotation that points G's approach axis z_G along -z_W."""
+    a = X_WO[:3, :3] @ X_OG[:3, 2]
+    down = np.array([0.0, 0.0, -1.0])
+    axis = np.cross(a, down)
+    s, c = np.linalg.norm(axis), float(np.dot(a, down))
+    if s < 1e-9:
+        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
+    else:
+        R = Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+    out = X_WO.copy()
+    out[:3, :3] = R @ X_WO[:3, :3]
+    return out
+
+
 def _check_target(scene: Scene) -> str | None:
     """Why the target grasp can never be achieved by this gripper, or None."""
     from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
@@ -241,7 +407,7 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     """Plan pick-and-place steps that end with the scene's target held in the target grasp.
 
     `sampler`: any placement sampler with `sample(object_points, support_points, ...)` (default:
-    the learned `PlacementSampler.load()`). `clouds_W`: the objects' observed partial clouds in
+    the learned one, `make_sampler("learned")`). `clouds_W`: the objects' observed partial clouds in
     W at their scene poses (default: rendered from the scene's cameras).
     Planning failures are returned as a `Plan` with `success=False` and a reason.
     """
@@ -265,9 +431,9 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     if reason:
         return result(False, reason=reason)
     if sampler is None:
-        from regrasp_tamp.placement import PlacementSampler
+        from regrasp_tamp.placement import make_sampler
 
-        sampler = PlacementSampler.load()
+        sampler = make_sampler("learned")
     with timer.time("perception"):
         observed, clouds_W = _observe(scene, clouds_W)
     search = _Search(scene, sampler, config, seed, deadline, timer, clouds_W, observed)

@@ -11,10 +11,12 @@ from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
 
 from regrasp_tamp.grasping import X_OG_from_grasp
+from regrasp_tamp.paths import cache_dir
 from regrasp_tamp.plan import Plan
 from regrasp_tamp.robot import ARM_JOINTS
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.station import GRIPPER_JOINTS, StationConfig, build_station
+from regrasp_tamp.visualization import record_step_labels
 
 FRAME_DT_S = 1.0 / 30.0
 
@@ -33,8 +35,10 @@ def record_plan(plan: Plan, scene: Scene, meshcat: Meshcat, speedup: float = 1.0
 
     meshcat.StartRecording(frames_per_second=1.0 / FRAME_DT_S, set_visualizations_while_recording=False)
     t_global = 0.0
+    starts = []
     diagram.ForcedPublish(context)
     for step in plan.steps:
+        starts.append(t_global)
         trajectory = step.trajectory
         times = np.arange(0.0, trajectory.duration + 1e-9, FRAME_DT_S * speedup)
         for t in np.append(times, trajectory.duration):
@@ -57,6 +61,7 @@ def record_plan(plan: Plan, scene: Scene, meshcat: Meshcat, speedup: float = 1.0
             context.SetTime(t_global + t / speedup)
             diagram.ForcedPublish(context)
         t_global += trajectory.duration / speedup
+    record_step_labels(meshcat, plan.step_labels(), starts, t_global, cache_dir() / "labels")
     meshcat.StopRecording()
     meshcat.PublishRecording()
     return t_global

@@ -4,7 +4,8 @@ Each scene: a target object and one or two supports (sometimes a second object),
 instances, resting on the table in poses found by dropping them in physics; the target starts on
 the table or, sometimes, in the gripper. The target grasp is one of the target's synthesised
 grasps that is *not* directly achievable: its grasping operation fails at the target's initial
-pose (or, for a held target, it differs from the held grasp), so at least one regrasp is needed.
+pose (or, for a held target, it differs from the held grasp), so at least one regrasp is needed,
+and the problem is solvable in principle (see `_choose_grasps`).
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ class SceneGenConfig:
     distractor_fraction: float = 0.2
     min_gap_m: float = 0.04
     max_tries: int = 40
+    max_grasps_checked: int = 24  # candidate grasps tried as held / target grasps
+    witness_drops: int = 12  # resting poses tried as evidence that the target grasp is achievable
 
 
 def _resting_pose(name: str, rng: np.random.Generator, upright: bool) -> np.ndarray:
@@ -65,10 +68,6 @@ def _mesh_cloud(name: str, X_WO: np.ndarray, rng: np.random.Generator, n: int = 
 
 def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenConfig()) -> Scene:
     """The index-th benchmark scene (deterministic from (index, seed))."""
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.operations import OperationChecker
-    from regrasp_tamp.station import StationConfig, build_station
-
     rng = np.random.default_rng([seed, index, zlib.crc32(b"regrasp-bench")])
     test = [a for a in asset_library().values() if a.split == "test"]
     objects = sorted(a.name for a in test if a.kind == "object")
@@ -102,33 +101,125 @@ def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenC
             continue
         # Grasps of the target, synthesised from a dense sample of its surface.
         X_ref = placed["target"][1] if "target" in placed else _resting_pose(target, rng, upright=False)
-        candidates = synthesize_grasps(_mesh_cloud(target, X_ref, rng), X_ref).candidates
+        candidates = [c.grasp for c in synthesize_grasps(_mesh_cloud(target, X_ref, rng), X_ref).candidates]
         if len(candidates) < 4:
             continue
-        order = rng.permutation(len(candidates))
-        if held:
-            entries.insert(0, SceneObject("target", target, grasp=candidates[order[0]].grasp))
-            held_grasp = candidates[order[0]].grasp
-        target_grasp = None
-        try:
-            draft = Scene(f"bench_{index:02d}", tuple(entries), "target", candidates[order[-1]].grasp,
-                          cameras=default_cameras(), seed=seed, source=f"<bench scene {index}>")
-            build_station(draft, StationConfig(cameras=False))
-        except SceneError:
-            continue
-        world = CollisionWorld(draft)
-        checker = OperationChecker(world)
-        for i in order[1:]:
-            grasp = candidates[i].grasp
-            if held:
-                if not grasps_match(grasp, held_grasp):
-                    target_grasp = grasp
-                    break
-            elif not checker.check_grasp("target", grasp).success:  # the direct grasp fails
-                target_grasp = grasp
-                break
-        if target_grasp is None:
-            continue
-        return Scene(draft.name, draft.objects, "target", target_grasp, cameras=draft.cameras, seed=seed,
-                     source=draft.source)
+        candidates = [candidates[i] for i in rng.permutation(len(candidates))]
+        scene = _choose_grasps(f"bench_{index:02d}", entries, placed, target, held, candidates, rng, seed, config)
+        if scene is not None:
+            return scene
     raise RuntimeError(f"could not generate benchmark scene {index} in {config.max_tries} tries")
+
+
+def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: str, held: bool,
+                   candidates: list, rng: np.random.Generator, seed: int, config: SceneGenConfig) -> Scene | None:
+    """The scene with a held grasp (held targets) and a target grasp such that the problem needs a
+    regrasp and is solvable in principle, or None:
+
+    - the target can leave its start: a held grasp is a valid grasping operation (the fingers close
+      on the object without sinking into it) with the target resting on the table; for a target on
+      the table, one of the grasps the planner synthesises from its camera view is valid there;
+    - the target grasp is not directly achievable (it fails where the target lies, or differs from
+      the held grasp);
+    - the target grasp is a valid grasping operation in some pose the target can rest in: a physics
+      drop of the target onto the table or onto one of the scene's supports (`config.witness_drops`).
+    """
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.operations import OperationChecker
+    from regrasp_tamp.station import StationConfig, build_station
+
+    def scene_with(objects: list[SceneObject], target_grasp) -> Scene | None:
+        scene = Scene(name, tuple(objects), "target", target_grasp, cameras=default_cameras(), seed=seed,
+                      source=f"<bench scene {name}>")
+        try:
+            build_station(scene, StationConfig(cameras=False))
+        except SceneError:
+            return None
+        return scene
+
+    checks = candidates[: config.max_grasps_checked]
+    witnesses = _witness_poses(target, placed, rng, config.witness_drops)
+    if held:
+        draft = scene_with([SceneObject("target", target, grasp=checks[0])] + entries, checks[-1])
+    else:
+        draft = scene_with(entries, checks[-1])
+    if draft is None or not witnesses:
+        return None
+    checker = OperationChecker(CollisionWorld(draft))
+    if held:
+        on_table = [X for support, X in witnesses if support is None]
+        held_grasp = next((g for g in checks if on_table and _valid_at(checker, g, on_table[0])), None)
+        if held_grasp is None:
+            return None
+        entries = [SceneObject("target", target, grasp=held_grasp)] + entries
+        unreachable = [g for g in checks if not grasps_match(g, held_grasp)]
+    else:
+        if not _pickable_as_perceived(draft, checker, config.max_grasps_checked):
+            return None
+        unreachable = [g for g in checks if not checker.check_grasp("target", g).success]
+    for grasp in unreachable:
+        if any(_valid_at(checker, grasp, X_WO) for _, X_WO in witnesses):
+            return scene_with(entries, grasp)
+    return None
+
+
+def _pickable_as_perceived(scene: Scene, checker, num_grasps: int) -> bool:
+    """Is one of the first `num_grasps` grasps synthesised from the target's partial cloud (the
+    scene's cameras, as the planner sees it) a valid grasping operation where the target lies?"""
+    from regrasp_tamp.perception import observe_objects
+    from regrasp_tamp.station import build_station
+
+    station = build_station(scene)
+    context = station.diagram.CreateDefaultContext()
+    cloud = observe_objects(station, context)["target"]
+    if len(cloud) < 32:
+        return False
+    X_WO = scene.object("target").X_WO
+    for candidate in synthesize_grasps(cloud, X_WO).candidates[:num_grasps]:
+        if checker.screen_grasp("target", candidate.grasp, X_WO) is None and checker.check_grasp(
+                "target", candidate.grasp, X_WO=X_WO).success:
+            return True
+    return False
+
+
+def _valid_at(checker, grasp, X_WO: np.ndarray) -> bool:
+    """A valid grasping operation, the hand empty, with the target at X_WO among the other objects."""
+    world = checker.world
+    with world.scoped():
+        world.set_held(None)
+        world.set_arrangement({"target": X_WO})
+        return checker.check_grasp("target", grasp, X_WO=X_WO).success
+
+
+def _witness_poses(target: str, placed: dict, rng: np.random.Generator,
+                   num: int) -> list[tuple[str | None, np.ndarray]]:
+    """(support label or None for the table, X_WO): resting poses of the target dropped (physics) in
+    random orientations on the scene's supports and on the table at free spots."""
+    from regrasp_tamp.stability import bullet_oracle
+
+    obj = get_asset(target)
+    supports = [(label, a, X) for label, (a, X) in placed.items()
+                if label != "target" and get_asset(a).kind == "support"]
+    out = []
+    for k in range(num):
+        R = Rotation.random(random_state=rng).as_matrix()
+        lowest = (obj.mesh.vertices @ R.T)[:, 2].min()
+        X = np.eye(4)
+        X[:3, :3] = R
+        if supports and k % 2 == 0:
+            label, asset, X_WS = supports[(k // 2) % len(supports)]
+            support = get_asset(asset)
+            X[:2, 3] = rng.uniform(-0.3, 0.3, 2) * _radius(asset)
+            X[2, 3] = support.mesh.vertices[:, 2].max() + 0.01 - lowest
+            X_SO = bullet_oracle().drop(obj, support, X)
+            out.append((label, X_WS @ X_SO))
+        else:
+            X[2, 3] = 0.01 - lowest
+            rest = bullet_oracle().drop(obj, None, X)
+            for _ in range(50):
+                xy = rng.uniform([WORKSPACE_X[0], WORKSPACE_Y[0]], [WORKSPACE_X[1], WORKSPACE_Y[1]])
+                if all(np.linalg.norm(xy - X_WO[:2, 3]) > _radius(target) + _radius(a) + 0.02
+                       for label, (a, X_WO) in placed.items() if label != "target"):
+                    out.append((None, _place(rest, xy, rng.uniform(0, 2 * np.pi))))
+                    break
+    return out

@@ -20,7 +20,7 @@ TABLE_PATCH_M = 0.4  # the ground patch the placement networks were trained with
 TABLE_PATCH_POINTS = 1024
 
 
-STAGES = ("perception", "placement_sampling", "grasps", "nodes", "edges", "search", "motion")
+STAGES = ("perception", "placement_sampling", "placement_check", "grasps", "nodes", "edges", "search", "motion")
 
 
 class StageTimer:
@@ -60,6 +60,7 @@ class PlacementKey:
     object_name: str
     support: str
     support_pose_hash: int
+    object_pose_hash: int
 
 
 class PlacementStream:
@@ -79,7 +80,8 @@ class PlacementStream:
     def placements(self, object_name: str, X_WO_now: np.ndarray, support: str,
                    support_cloud_W: np.ndarray) -> list[Placement]:
         """Placements of `object_name` (now at X_WO_now) on `support` whose cloud is given (W)."""
-        key = PlacementKey(object_name, support, zlib.crc32(np.round(support_cloud_W[:8], 4).tobytes()))
+        key = PlacementKey(object_name, support, zlib.crc32(np.round(support_cloud_W[:8], 4).tobytes()),
+                           zlib.crc32(np.round(X_WO_now, 4).tobytes()))
         if key not in self._cache:
             with self.timer.time("placement_sampling"):
                 object_cloud = self.cloud_at(object_name, X_WO_now)

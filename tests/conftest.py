@@ -25,10 +25,9 @@ def distance_to_mesh(mesh, points: np.ndarray) -> np.ndarray:
 
 @pytest.fixture(scope="session")
 def teaser_plan(teaser_path):
-    """The teaser scene and its plan with the heuristic sampler (shared: planning takes a while)."""
-    from regrasp_tamp.placement import HeuristicSampler
+    """The teaser scene and its plan with the default (learned) sampler (shared: planning takes a while)."""
     from regrasp_tamp.planner import solve_regrasp
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(teaser_path)
-    return scene, solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)
+    return scene, solve_regrasp(scene, time_limit=120.0, seed=0)

@@ -118,3 +118,18 @@ def test_checks_reject_blank_empty_and_robotless_pages(shots):
     assert no_robot["scene_pixels"] >= MIN_SCENE_PIXELS, f"the table and objects should still show: {no_robot}"
     assert no_robot["robot_pixels"] < MIN_ROBOT_PIXELS // 3 and not shows_scene_and_robot(no_robot), no_robot
     assert shows_scene_and_robot(render_checks(shots["scene"], empty))
+
+
+def test_step_label_panel_is_drawn(shots, tmp_path):
+    from regrasp_tamp.visualization import show_step_label
+
+    meshcat = start_meshcat(None)
+    show_step_label(meshcat, "2/5 place spoon on mug", tmp_path / "labels")
+    shot = screenshot(export_html(meshcat, tmp_path / "label.html"))
+    changed = np.abs(shot.astype(int) - shots["empty"].astype(int)).max(axis=-1) > CHANGED
+    rows, cols = np.nonzero(changed)
+    assert changed.sum() > 800, "the label panel is not in the default view"
+    assert cols.max() - cols.min() > 4 * (rows.max() - rows.min()) > 0  # a wide panel, as a line of text is
+    value = shot.max(axis=-1).astype(int)
+    letters = changed & (value < np.median(value[changed]) - 30)  # darker than the panel around them
+    assert letters.sum() > 50

@@ -1,6 +1,6 @@
 """Simulated execution (`regrasp_tamp.execution`): real plans run on the Drake station, held by friction.
 
-Two real plans: the teaser's (heuristic sampler) and a one-step pick of a spoon resting with its
+Two real plans: the teaser's (learned sampler) and a one-step pick of a spoon resting with its
 handle over the edge of a box (a pose it really rests in: taken from a Drake settle of the scene).
 """
 

@@ -16,7 +16,7 @@ from regrasp_tamp.placement.networks import (
     matching_loss,
 )
 from regrasp_tamp.placement.pointnet2 import ball_query, farthest_point_sample
-from regrasp_tamp.placement.sampler import MODELS_DIR
+from regrasp_tamp.placement.sampler import MODELS_DIR, input_turns
 
 SMALL_PROPOSAL = ProposalConfig(num_points=128, centroids=(32, 8))
 SMALL_CLASSIFIER = ClassifierConfig(num_object_points=64, num_support_points=64, centroids=(16, 8))
@@ -139,3 +139,45 @@ def test_shipped_weights_load_and_sample():
     out = sampler.sample(obj, sup, num_samples=8, threshold=0.0, seed=0)
     assert out.all_poses.shape == (8, 4, 4) and np.all((out.all_scores >= 0) & (out.all_scores <= 1))
     assert (MODELS_DIR / "proposal.md").exists() and (MODELS_DIR / "classifier.md").exists()
+
+
+def test_input_turns_are_the_principal_flips():
+    rng = np.random.default_rng(0)
+    points = rng.normal(0, 1, (500, 3)) * [0.1, 0.02, 0.005]  # longest axis x, then y
+    turns = input_turns(points - points.mean(axis=0), 6)
+    assert np.allclose(turns[0], np.eye(4))
+    for R in turns[:, :3, :3]:
+        assert np.allclose(R.T @ R, np.eye(3), atol=1e-9) and np.linalg.det(R) == pytest.approx(1.0)
+    flip = turns[2, :3, :3]  # 180 deg about the longest axis: x kept, y and z reversed
+    assert np.allclose(np.abs(np.diag(flip)), 1.0, atol=1e-2) and flip[0, 0] > 0 and flip[2, 2] < 0
+    assert {round(abs(R[2, 0]), 2) for R in turns[4:, :3, :3]} == {1.0}  # a2 turns bring x to vertical
+
+
+def test_turned_sampler_splits_proposals_and_stays_deterministic(small_sampler):
+    obj, sup = clouds()
+    turned = small_sampler.with_input_turns(6)
+    a = turned.sample(obj, sup, num_samples=14, threshold=0.0, seed=1)
+    b = turned.sample(obj, sup, num_samples=14, threshold=0.0, seed=1)
+    np.testing.assert_array_equal(a.all_poses, b.all_poses)
+    assert a.all_poses.shape == (14, 4, 4)
+    R = a.all_poses[:, :3, :3]
+    assert np.allclose(np.einsum("kji,kjl->kil", R, R), np.eye(3), atol=1e-4)
+    with pytest.raises(ValueError, match="input_turns"):
+        small_sampler.with_input_turns(7)
+
+
+def test_mask_errors_grow_a_ground_ring_and_shrink_the_edge():
+    from regrasp_tamp.placement_eval import mask_error
+
+    rng = np.random.default_rng(0)
+    points = np.column_stack([rng.uniform(0, 0.1, (2000, 2)), rng.uniform(0.0, 0.05, 2000)])
+    grown = mask_error(points, 0.01, rng)
+    ring = grown[len(points):]
+    assert len(ring) > 0.3 * len(points) and np.all(ring[:, 2] == 0.0)
+    outside = np.maximum(np.maximum(-ring[:, :2], ring[:, :2] - 0.1), 0).max(axis=1)
+    assert np.all(outside <= 0.01 + 1e-3)
+    assert np.all(np.minimum(ring[:, :2], 0.1 - ring[:, :2]).min(axis=1) < 0.002)  # none well inside the footprint
+    shrunk = mask_error(points, -0.01, rng)
+    assert 0.5 * len(points) < len(shrunk) < 0.75 * len(points)
+    assert np.all((shrunk[:, :2] > 0.01 - 1e-3) & (shrunk[:, :2] < 0.09 + 1e-3))
+    assert mask_error(points, 0.0, rng) is points

@@ -101,7 +101,7 @@ def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
 
 def test_plan_is_reproducible_under_a_seed(teaser_plan):
     scene, plan = teaser_plan
-    again = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=120.0, seed=0)
+    again = solve_regrasp(scene, time_limit=120.0, seed=0)
     assert [(s.kind, s.object_name, s.support) for s in again.steps] == \
         [(s.kind, s.object_name, s.support) for s in plan.steps]
     for a, b in zip(again.steps, plan.steps):

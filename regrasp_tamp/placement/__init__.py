@@ -5,13 +5,17 @@ from regrasp_tamp.placement.cem import CEMConfig
 from regrasp_tamp.placement.sampler import PlacementSampler, PlacementSamples
 
 SAMPLERS = ("learned", "random", "heuristic")
+PLANNER_INPUT_TURNS = 6  # the planner needs placements in new orientations (see sampler.INPUT_TURNS)
 
 
 def make_sampler(name: str):
-    """A placement sampler by name: the learned one (shipped weights) or a baseline."""
+    """A placement sampler for the planner by name: the learned one (shipped weights, shown the
+    object in all `INPUT_TURNS`) or a baseline."""
     if name not in SAMPLERS:
         raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
-    return {"learned": PlacementSampler.load, "random": RandomSampler, "heuristic": HeuristicSampler}[name]()
+    if name == "learned":
+        return PlacementSampler.load().with_input_turns(PLANNER_INPUT_TURNS)
+    return {"random": RandomSampler, "heuristic": HeuristicSampler}[name]()
 
 
 __all__ = ["SAMPLERS", "CEMConfig", "HeuristicSampler", "PlacementSampler", "PlacementSamples", "RandomSampler",

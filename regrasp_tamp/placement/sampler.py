@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 from regrasp_tamp.placement.cem import CEMConfig, cem_refine
-from regrasp_tamp.placement.geometry import cloud_centre, resample, transform_points, translation
+from regrasp_tamp.placement.geometry import axis_angle_to_matrix, cloud_centre, resample, transform_points, translation
 from regrasp_tamp.placement.networks import ProposalNet, StabilityClassifier, classifier_input
 
 MIN_OBJECT_POINTS = 32
@@ -62,14 +62,36 @@ def keep(all_T: np.ndarray, all_s: np.ndarray, threshold: float, timings: dict) 
     return PlacementSamples(all_T[kept], all_s[kept], all_T, all_s, timings)
 
 
+# Turns of the object cloud shown to the generator, about the cloud's principal axes (a1 longest):
+# none, a1 by 90/180/270 degrees, a2 by 90/270: each of the six principal directions faces down
+# once. The generator, trained on objects in their resting orientations, mostly keeps the
+# orientation it is shown; showing the others lets it propose poses in them (scored as usual).
+INPUT_TURNS = ((0, 0.0), (0, 0.5 * np.pi), (0, np.pi), (0, 1.5 * np.pi), (1, 0.5 * np.pi), (1, 1.5 * np.pi))
+
+
+def input_turns(points: np.ndarray, num: int) -> np.ndarray:
+    """The first `num` of `INPUT_TURNS` for a centred cloud, as (num, 4, 4) rotations."""
+    _, _, Vt = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)
+    out = np.repeat(np.eye(4)[None], num, axis=0)
+    for k, (axis, angle) in enumerate(INPUT_TURNS[:num]):
+        a = Vt[axis] * angle
+        out[k, :3, :3] = axis_angle_to_matrix(torch.from_numpy(a)).numpy()
+    return out
+
+
 class PlacementSampler:
     """Proposal generator + stability classifier + CEM (paper, Section 4.2)."""
 
     def __init__(self, proposal: ProposalNet, classifier: StabilityClassifier, cem: CEMConfig | None = None,
-                 threads: int = 1):
-        """`threads`: torch intra-op threads during `sample` (1 is fastest on a shared 2-core CPU)."""
+                 threads: int = 1, input_turns: int = 1):
+        """`threads`: torch intra-op threads during `sample` (1 is fastest on a shared 2-core CPU).
+        `input_turns`: how many of `INPUT_TURNS` the object cloud is shown to the generator in (1, the
+        default: as observed only, the paper's sampler); the proposals are split evenly among them."""
         self.proposal, self.classifier, self.cem = proposal.eval(), classifier.eval(), cem or CEMConfig()
         self.threads = threads
+        if not 1 <= input_turns <= len(INPUT_TURNS):
+            raise ValueError(f"input_turns must be in [1, {len(INPUT_TURNS)}], got {input_turns}")
+        self.input_turns = input_turns
 
     @classmethod
     def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None) -> PlacementSampler:
@@ -85,7 +107,10 @@ class PlacementSampler:
         return cls(proposal, classifier, cem)
 
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, cem, self.threads)
+        return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns)
+
+    def with_input_turns(self, input_turns: int) -> PlacementSampler:
+        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, input_turns)
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
@@ -110,11 +135,22 @@ class PlacementSampler:
         c_o, c_s = cloud_centre(obj), cloud_centre(sup)
         pc, cc = self.proposal.config, self.classifier.config
         as_tensor = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))
-        obj_g = as_tensor(resample(obj, pc.num_points, rng) - c_o).unsqueeze(0)
+        obj_g = resample(obj, pc.num_points, rng) - c_o
         sup_g = as_tensor(resample(sup, pc.num_points, rng) - c_s).unsqueeze(0)
-        noise = torch.randn(1, num_samples, pc.noise_dim, generator=generator)
-        noise[:, 0] = 0.0  # the first proposal is the generator's mode (z = 0)
-        T = self.proposal(obj_g, sup_g, noise)[0]
+        turns = input_turns(obj_g, self.input_turns)  # (K, 4, 4) about the centred cloud's origin
+        counts = np.full(len(turns), num_samples // len(turns))
+        counts[: num_samples % len(turns)] += 1
+        T_parts = []
+        for turn, count in zip(turns, counts):
+            if count == 0:
+                continue
+            turned = obj_g @ turn[:3, :3].T
+            c_t = cloud_centre(turned)
+            noise = torch.randn(1, int(count), pc.noise_dim, generator=generator)
+            noise[:, 0] = 0.0  # each turn's first proposal is the generator's mode (z = 0)
+            T_net = self.proposal(as_tensor(turned - c_t).unsqueeze(0), sup_g, noise)[0].double()
+            T_parts.append(T_net @ torch.from_numpy(translation(-c_t) @ turn))
+        T = torch.cat(T_parts).float()
         timings["proposal"] = time.perf_counter() - start
 
         start = time.perf_counter()

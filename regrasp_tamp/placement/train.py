@@ -44,6 +44,17 @@ class TrainConfig:
     proposals: int = 32  # generator: predictions per sample in the matching loss
 
 
+def classifier_loss_weights(losses: str) -> dict:
+    """The classifier's loss weights with only the named terms ("stable+contact", ...; "all") kept."""
+    weights = dict(ClassifierConfig().loss_weights)
+    if losses == "all":
+        return weights
+    keep = set(losses.split("+"))
+    if not keep <= set(weights) or "stable" not in keep:
+        raise ValueError(f"unknown loss terms '{losses}': combine stable, contact, offset, variance with +")
+    return {k: (w if k in keep else 0.0) for k, w in weights.items()}
+
+
 def _paths(out: Path) -> tuple[Path, Path]:
     return out.with_suffix(".ckpt"), out.with_suffix(".md")
 
