@@ -39,10 +39,11 @@ def benchmark_scenes(num: int, directory: Path = BENCH_SCENES_DIR, seed: int = B
 
 
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
-                          time_limit: float = 60.0, seed: int = 0, execute: bool = False) -> dict:
+                          time_limit: float = 60.0, seed: int = 0, execute: bool = False,
+                          drake_check: bool = False) -> dict:
     """One row per (scene, method) and a summary per method."""
     from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.planner import solve_regrasp
+    from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 
     scenes = benchmark_scenes(num_scenes)
     samplers = {m: make_sampler(m) for m in methods}
@@ -50,7 +51,8 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
     for scene in tqdm(scenes, desc="regrasp benchmark", unit="scene"):
         for method, sampler in samplers.items():
             start = time.perf_counter()
-            plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed)
+            plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed,
+                                 config=PlannerConfig(drake_check_plans=drake_check))
             row = {"scene": scene.name, "method": method, "success": plan.success, "steps": plan.num_steps,
                    "placements": plan.num_placements, "time_s": round(time.perf_counter() - start, 3),
                    "stage_times_s": {k: round(v, 3) for k, v in plan.timings_s.items()}, "graph": plan.graph,
@@ -80,4 +82,5 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
         if execute:
             summary[method]["executed_success_rate"] = round(
                 float(np.mean([r.get("executed_success", False) for r in mine])), 4) if mine else 0.0
-    return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "summary": summary, "rows": rows}
+    return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "drake_check": drake_check,
+            "summary": summary, "rows": rows}

@@ -99,7 +99,7 @@ def cmd_demo(args) -> int:
     from regrasp_tamp.playback import record_plan
     from regrasp_tamp.scene import Scene
     from regrasp_tamp.station import build_station
-    from regrasp_tamp.visualization import export_html, show_point_clouds, start_meshcat
+    from regrasp_tamp.visualization import export_html, show_candidate_placements, show_point_clouds, start_meshcat
 
     scene = Scene.from_yaml(args.scene)
     print(f"[1/5] scene '{scene.name}' ({args.scene}): target {scene.target_object}")
@@ -111,11 +111,20 @@ def cmd_demo(args) -> int:
           + ", ".join(f"{name} {len(points)} points" for name, points in clouds.items()))
     station.diagram.ForcedPublish(context)
     show_point_clouds(meshcat, clouds)
+    sampler = make_sampler(args.sampler)
+    target_cloud = clouds[scene.target_object]
+    for support, cloud in clouds.items():
+        if support != scene.target_object and len(cloud) >= 64 and len(target_cloud) >= 32:
+            out = sampler.sample(target_cloud, cloud, num_samples=32, threshold=0.0, seed=args.seed)
+            show_candidate_placements(meshcat, f"candidates/{support}", target_cloud, out.all_poses, out.all_scores)
+            print(f"      candidate placements of {scene.target_object} on {support}: best score "
+                  f"{out.all_scores.max():.2f}, {int((out.all_scores > 0.8).sum())} of 32 above 0.8 "
+                  "(MeshCat: candidates/, red 0 to green 1)")
     samplers = [args.sampler] + (["heuristic"] if args.sampler != "heuristic" else [])
     for name in samplers:
         print(f"[3/5] planning with the {name} placement sampler (time limit {args.time_limit:.0f} s)")
-        plan = solve_regrasp(scene, sampler=make_sampler(name), time_limit=args.time_limit, seed=args.seed,
-                             clouds_W=clouds)
+        plan = solve_regrasp(scene, sampler=sampler if name == args.sampler else make_sampler(name),
+                             time_limit=args.time_limit, seed=args.seed, clouds_W=clouds)
         for line in plan.summary_lines():
             print("      " + line)
         if plan.success:
@@ -222,20 +231,37 @@ def cmd_solve(args) -> int:
 
     scene = Scene.from_yaml(args.scene)
     plan = solve_regrasp(scene, sampler=make_sampler(args.sampler), time_limit=args.time_limit, seed=args.seed,
-                         config=PlannerConfig(search=args.search))
+                         config=PlannerConfig(search=args.search, drake_check_plans=args.drake_check))
     for line in plan.summary_lines():
         print(line)
     if args.json:
         plan.to_json(args.json)
         print(f"wrote {args.json}", file=sys.stderr)
-    if args.html and plan.success:
-        from regrasp_tamp.playback import record_plan
-        from regrasp_tamp.visualization import export_html, start_meshcat
+    if not plan.success:
+        return 1
+    meshcat = None
+    if args.html:
+        from regrasp_tamp.visualization import start_meshcat
 
         meshcat = start_meshcat(args.port)
-        duration = record_plan(plan, scene, meshcat)
-        print(f"wrote {export_html(meshcat, args.html)} ({duration:.1f} s animation)", file=sys.stderr)
-    return 0 if plan.success else 1
+    executed = True
+    if args.execute:
+        from regrasp_tamp.execution import execute
+
+        execution = execute(plan, scene, meshcat=meshcat, seed=args.seed)
+        for line in execution.summary_lines():
+            print(line)
+        executed = execution.success
+    elif meshcat is not None:
+        from regrasp_tamp.playback import record_plan
+
+        record_plan(plan, scene, meshcat)
+    if meshcat is not None:
+        from regrasp_tamp.visualization import export_html
+
+        what = "the simulated execution" if args.execute else "the plan"
+        print(f"wrote {export_html(meshcat, args.html)} (replay of {what})", file=sys.stderr)
+    return 0 if executed else 1
 
 
 def cmd_bench(args) -> int:
@@ -246,7 +272,8 @@ def cmd_bench(args) -> int:
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
-    result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute)
+    result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute,
+                                   drake_check=args.drake_check)
     if args.json:
         _print_json(result, args.json)
     for method, s in result["summary"].items():
@@ -396,10 +423,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("solve", help="plan a regrasp for a scene")
     p.add_argument("scene", help="scene YAML")
     p.add_argument("--json", metavar="PLAN.json", help="write the plan as JSON")
-    p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan")
+    p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan (or of its execution)")
+    p.add_argument("--execute", action="store_true",
+                   help="also execute the plan in Drake's physics (exit code 1 if the execution fails)")
     p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned",
                    help="placement sampler (default learned)")
     p.add_argument("--search", choices=("best_first", "dfs"), default="best_first")
+    p.add_argument("--drake-check", action="store_true",
+                   help="also judge a candidate plan's placements in Drake's physics (~1 s each) before accepting it")
     p.add_argument("--time-limit", type=float, default=60.0, help="planning time limit in seconds (default 60)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
@@ -411,6 +442,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--methods", default="learned,random", help="samplers, comma-separated (default learned,random)")
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--execute", action="store_true", help="also execute every plan in simulation")
+    p.add_argument("--drake-check", action="store_true", help="planner option: judge plans' placements in Drake")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
     p.set_defaults(func=cmd_bench)

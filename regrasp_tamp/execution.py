@@ -70,7 +70,7 @@ class ExecutionConfig:
     grasp_tol_m: float = 0.005  # final grasp: contact points against the target grasp's
     grasp_tol_deg: float = 5.0  # final grasp: approach direction against the target's
     pose_noise_m: float = 0.0  # with a seed: uniform xy noise on the resting objects' start poses
-    stop_on_failure: bool = True  # False: run the remaining steps too (the reason stays the first failure)
+    stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
 
 
 @dataclass(frozen=True)
@@ -107,8 +107,10 @@ class StepRecord:
 
 @dataclass(frozen=True)
 class Execution:
-    """The outcome of `execute`: success only if every step did what it should and the grasp achieved
-    on the target matches `scene.target_grasp` within the tolerances."""
+    """The outcome of `execute`: success if the grasp achieved on the target at the end matches
+    `scene.target_grasp` within the tolerances. Steps that went off plan (a placement that settled
+    elsewhere, a support pushed) are recorded in `steps` and named in `reason`, but decide nothing
+    by themselves; a step that loses its object from the hand ends the run."""
 
     success: bool
     reason: str
@@ -438,24 +440,24 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
     try:
         for i, (step, t0) in enumerate(zip(plan.steps, timeline.starts), start=1):
             records.append(_run_step(i, step, t0, simulator, probe, config, scene))
-            if not records[-1].success and config.stop_on_failure:
-                break
-        failed = [r for r in records if not r.success]
-        if failed:
-            return result(False, failed[0].reason, records, sim_time=context.get_time())
+            if not records[-1].in_hand and config.stop_on_loss:
+                return result(False, records[-1].reason, records, sim_time=context.get_time())
+        off_plan = [r for r in records if not r.success]
+        first = f" (first off-plan step: {off_plan[0].reason})" if off_plan else ""
         target = scene.target_object
         achieved = grasp_from_X_OG(probe.X_OC(target), probe.opening())
         errors = grasp_error(achieved, scene.target_grasp)
         sim_time = context.get_time()
         if errors[0] > config.hold_tol_m:
             return result(False, f"{target} is not in the hand at the end: the grasp achieved is "
-                                 f"{errors[0] * 100:.1f} cm off the target grasp", records, achieved, errors, sim_time)
+                                 f"{errors[0] * 100:.1f} cm off the target grasp{first}", records, achieved, errors,
+                          sim_time)
         if not grasps_match(achieved, scene.target_grasp, position_tol_m=config.grasp_tol_m,
                             angle_tol_deg=config.grasp_tol_deg):
             return result(False, f"final grasp of {target} off the target grasp: contact points {errors[0] * 1000:.1f}"
                                  f" mm, approach {errors[1]:.1f} deg (tolerance {config.grasp_tol_m * 1000:.0f} mm, "
-                                 f"{config.grasp_tol_deg:.0f} deg)", records, achieved, errors, sim_time)
-        return result(True, "", records, achieved, errors, sim_time)
+                                 f"{config.grasp_tol_deg:.0f} deg){first}", records, achieved, errors, sim_time)
+        return result(True, f"target grasp reached{first}" if off_plan else "", records, achieved, errors, sim_time)
     finally:
         if meshcat is not None:
             record_step_labels(meshcat, plan.step_labels(), list(timeline.starts), context.get_time(),

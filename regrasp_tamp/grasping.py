@@ -37,3 +37,12 @@ def grasps_match(a: Grasp, b: Grasp, *, position_tol_m: float = 0.005, angle_tol
     swapped = max(np.linalg.norm(a.p_Op - b.p_Oq), np.linalg.norm(a.p_Oq - b.p_Op))
     cos = np.clip(np.dot(a.d_O, b.d_O) / (np.linalg.norm(a.d_O) * np.linalg.norm(b.d_O)), -1.0, 1.0)
     return min(same, swapped) <= position_tol_m and np.degrees(np.arccos(cos)) <= angle_tol_deg
+
+
+def axis_distance(grasp: Grasp, p_O: np.ndarray) -> float:
+    """Distance from the point p_O to the line through the grasp's contact points (frame O): for the
+    centre of mass, gravity's lever arm about the finger axis, which only the pads' torsional
+    friction resists."""
+    u = (grasp.p_Oq - grasp.p_Op) / max(grasp.width, 1e-9)
+    r = np.asarray(p_O, float) - grasp.p_Op
+    return float(np.linalg.norm(r - (r @ u) * u))

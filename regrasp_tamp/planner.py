@@ -26,7 +26,7 @@ from scipy.spatial.transform import Rotation
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
-from regrasp_tamp.grasping import X_OG_from_grasp, grasps_match
+from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
 from regrasp_tamp.placement.geometry import yaw_matrix
@@ -45,12 +45,14 @@ class PlannerConfig:
     threshold: float = 0.8
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
+    max_centroid_offset_m: float = 0.04  # picks: the cloud's centroid this close to the finger axis
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
     certify_placements: bool = True  # physics-check each placement before its edge is built (`certified`)
     max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
-    resting_views: int = 6  # resting orientations of a hull tried as sampler views (see `views`)
+    drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
+    resting_views: int = 2  # resting orientations of a hull tried as sampler views (see `views`)
     min_approach_down: float = 0.3  # ... when the constraining grasp's approach has z_W below minus this
     motion_time_limit_s: float = 5.0
 
@@ -82,6 +84,7 @@ class _Search:
         self.dead: set[int] = set()
         self._picks: dict[tuple[int, str], list[GraspOperation]] = {}
         self._resting: dict[str, list[np.ndarray]] = {}
+        self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
@@ -120,7 +123,8 @@ class _Search:
     # ---- edges ------------------------------------------------------------------------------
 
     def supports_for(self, node: Node, mover: str) -> Iterator[tuple[str, np.ndarray]]:
-        """(support name, support cloud in W) for placing `mover`: other resting objects, then free table."""
+        """(support name, support cloud in W) for placing `mover`: other resting objects, then the
+        free table spots ("table@k"; each spot gets the placements on one table patch, shifted)."""
         others = {n: X for n, X in node.poses.items() if n != mover}
         for name, X in sorted(others.items(), key=lambda item: item[0] == self.target):
             if node.supports.get(name) == mover:
@@ -128,7 +132,22 @@ class _Search:
             yield name, self.placements.cloud_at(name, X)
         spots = free_table_spots(others, self.radius, np.array(self.config.table_spots_xy))
         for k, xy in enumerate(spots):
-            yield f"{TABLE}@{k}", table_patch(xy, float(self.scene.X_WT[2, 3]), seed=k)
+            yield f"{TABLE}@{k}", xy
+
+    def sampled(self, mover: str, X_view: np.ndarray, support: str, cloud_or_xy: np.ndarray) -> list[Placement]:
+        """Distinct sampled placements of `mover` (shown at X_view) on `support`. The table is flat:
+        a table spot's placements are those on one patch, shifted to the spot."""
+        if not support.startswith(TABLE):
+            return _distinct(self.placements.placements(mover, X_view, support, cloud_or_xy),
+                             self.config.distinct_proposals)
+        centre = np.asarray(self.config.table_spots_xy[0], float)
+        patch = table_patch(centre, float(self.scene.X_WT[2, 3]))
+        out = []
+        for p in _distinct(self.placements.placements(mover, X_view, TABLE, patch), self.config.distinct_proposals):
+            X = p.X_WO.copy()
+            X[:2, 3] += np.asarray(cloud_or_xy) - centre
+            out.append(Placement(mover, support, X, p.score))
+        return out
 
     def movers(self, node: Node, target_only: bool) -> list[str]:
         """Objects that may move next: the held one, else any object nothing rests on."""
@@ -144,11 +163,10 @@ class _Search:
             return
         for mover in self.movers(node, target_only):
             views = self.views(node, mover)
-            for support, cloud in self.supports_for(node, mover):
+            for support, cloud_or_xy in self.supports_for(node, mover):
                 if time.perf_counter() > self.deadline:
                     return
-                sampled = [p for X_view in views for p in _distinct(
-                    self.placements.placements(mover, X_view, support, cloud), self.config.distinct_proposals)]
+                sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
                 taken = 0
                 for placement in self.candidates(node, mover, sampled):
                     if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
@@ -170,31 +188,29 @@ class _Search:
                     self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
                     yield child
 
-    def constraining_grasp(self, node: Node, mover: str) -> Grasp | None:
-        """The grasp a placement of `mover` should suit: the held grasp for the object in the hand (it
-        leaves the hand only in a placement that suits it), the target grasp for the target (a goal
-        needs one), none for the others (any of their grasps will do)."""
-        if node.held == mover:
-            return node.held_grasp
-        return self.scene.target_grasp if mover == self.target else None
+    def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
+        """The grasps a placement of `mover` should suit, most binding first: the held grasp for the
+        object in the hand (it leaves the hand only in a placement that suits it), the target grasp
+        for the target (a goal needs one), none for the others (any of their grasps will do)."""
+        grasps = [node.held_grasp] if node.held == mover else []
+        return grasps + ([self.scene.target_grasp] if mover == self.target else [])
 
     def views(self, node: Node, mover: str) -> list[np.ndarray]:
         """Poses X_WO in which the mover's cloud is shown to the placement sampler. Where it is; and,
-        when a grasp constrains its placement, turned so that grasp approaches straight down, and
-        turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
+        for each grasp that constrains its placement, turned so that grasp approaches straight down,
+        and turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
         from above. (Samplers mostly keep the orientation they are shown; a grasp on a table-top
         object must come from above.)"""
         X_now = self.world_pose(node, mover)
-        grasp = self.constraining_grasp(node, mover)
-        if grasp is None:
-            return [X_now]
-        X_OG = X_OG_from_grasp(grasp)
-        views = [X_now, approach_down(X_now, X_OG)]
-        for R_WO in self.resting_orientations(mover):
-            if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
-                X = X_now.copy()
-                X[:3, :3] = R_WO
-                views.append(X)
+        views = [X_now]
+        for grasp in self.constraining_grasps(node, mover):
+            X_OG = X_OG_from_grasp(grasp)
+            views.append(approach_down(X_now, X_OG))
+            for R_WO in self.resting_orientations(mover):
+                if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
+                    X = X_now.copy()
+                    X[:3, :3] = R_WO
+                    views.append(X)
         return views
 
     def resting_orientations(self, name: str) -> list[np.ndarray]:
@@ -211,7 +227,8 @@ class _Search:
 
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
-        about z_W as well, ranked: those whose `constraining_grasp` screen passes first, then by score."""
+        about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
+        first), then by score."""
         with self.timer.time("nodes"):
             asset = self.assets[mover]
             r_mover = self.radius[mover]
@@ -226,13 +243,13 @@ class _Search:
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
-        grasp = self.constraining_grasp(node, mover)
-        if grasp is None or not out:
+        grasps = self.constraining_grasps(node, mover)
+        if not grasps or not out:
             return out
         with self.timer.time("edges"):
             self.set_world(node)
-            ok = [self.checker.screen_grasp(mover, grasp, p.X_WO) is None for p in out]
-        order = sorted(range(len(out)), key=lambda k: (not ok[k], -out[k].score))
+            fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
+        order = sorted(range(len(out)), key=lambda k: (*fails[k], -out[k].score))
         return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
@@ -242,15 +259,7 @@ class _Search:
         from regrasp_tamp.stability import bullet_oracle
 
         with self.timer.time("placement_check"):
-            support = placement.support.split("@")[0]
-            if support == TABLE:
-                X_WS = np.eye(4)
-                X_WS[2, 3] = float(self.scene.X_WT[2, 3])
-                support_asset = None
-            else:
-                X_WS = node.poses[support]
-                support_asset = get_asset(self.assets[support])
-            obj = get_asset(self.assets[placement.object_name])
+            obj, support_asset, X_WS = self.oracle_frame(node, placement)
             result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO)
             if result.stable:
                 return placement
@@ -260,6 +269,27 @@ class _Search:
             if not bullet_oracle().check(obj, support_asset, result.X_SO_rest).stable:
                 return None
             return Placement(placement.object_name, placement.support, X_WS @ result.X_SO_rest, placement.score)
+
+    def oracle_frame(self, node: Node, placement: Placement):
+        """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
+        support = placement.support.split("@")[0]
+        if support == TABLE:
+            X_WS = np.eye(4)
+            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
+            return get_asset(self.assets[placement.object_name]), None, X_WS
+        return get_asset(self.assets[placement.object_name]), get_asset(self.assets[support]), node.poses[support]
+
+    def holds_in_drake(self, edge: Edge) -> bool:
+        """The edge's placement judged once more by the protocol in Drake's hydroelastic physics (the
+        engine plans are executed in; ~1 s a check, so only for the edges of a candidate plan)."""
+        if edge.child not in self._drake_verdicts:
+            from regrasp_tamp.stability_drake import DrakeOracle
+
+            with self.timer.time("placement_check"):
+                obj, support_asset, X_WS = self.oracle_frame(self.nodes[edge.parent], edge.placement)
+                result = DrakeOracle().check(obj, support_asset, np.linalg.inv(X_WS) @ edge.placement.X_WO)
+            self._drake_verdicts[edge.child] = result.stable
+        return self._drake_verdicts[edge.child]
 
     def world_pose(self, node: Node, name: str) -> np.ndarray:
         """Where `name` is at this node (the held object: in the hand at the start configuration)."""
@@ -272,9 +302,12 @@ class _Search:
             with self.timer.time("edges"):
                 self.set_world(node)
                 X_from, ops = node.poses[mover], []
+                centre_O = self.cloud_centroid_O(mover)
                 for candidate in self.grasps.candidates(mover)[: self.config.grasps_per_edge]:
                     if time.perf_counter() > self.deadline:
                         break
+                    if axis_distance(candidate.grasp, centre_O) > self.config.max_centroid_offset_m:
+                        continue  # gravity's lever arm about the finger axis: it would turn in the hand
                     if self.checker.screen_grasp(mover, candidate.grasp, X_from) is not None:
                         continue
                     op = self.checker.check_grasp(mover, candidate.grasp, X_WO=X_from)
@@ -282,6 +315,11 @@ class _Search:
                         ops.append(op)
             self._picks[key] = ops
         return self._picks[key]
+
+    def cloud_centroid_O(self, name: str) -> np.ndarray:
+        """The centroid of `name`'s observed cloud in its frame O (the best guess of its centre of mass)."""
+        X_WO = self.placements.observed[name]
+        return (self.placements.clouds_W[name].mean(axis=0) - X_WO[:3, 3]) @ X_WO[:3, :3]
 
     def make_edge(self, node: Node, mover: str, placement: Placement):
         """A valid (pick, place) pair moving `mover` to `placement`, or None."""
@@ -313,6 +351,11 @@ class _Search:
         path = self.path_to(goal)
         q = np.asarray(self.scene.q0, float)
         steps: list[Step] = []
+        if self.config.drake_check_plans:
+            for child in path[1:]:
+                if not self.holds_in_drake(self.edges[child.id]):
+                    self.dead.add(child.id)
+                    return None
         for parent, child in zip(path[:-1], path[1:]):
             edge = self.edges[child.id]
             self.set_world(parent)
@@ -489,7 +532,7 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         why = (f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements "
                "reaches the target grasp")
     if failures:
-        why += f" ({failures} candidate plans failed in motion planning)"
+        why += f" ({failures} candidate plans failed: a placement unstable in Drake, or no arm motion)"
     return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)
 
 

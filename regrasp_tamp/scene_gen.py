@@ -18,7 +18,7 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import asset_library, get_asset
 from regrasp_tamp.grasp_synthesis import synthesize_grasps
-from regrasp_tamp.grasping import grasps_match
+from regrasp_tamp.grasping import axis_distance, grasps_match
 from regrasp_tamp.scene import Scene, SceneError, SceneObject, default_cameras
 
 WORKSPACE_X = (0.28, 0.62)
@@ -34,6 +34,7 @@ class SceneGenConfig:
     max_tries: int = 40
     max_grasps_checked: int = 24  # candidate grasps tried as held / target grasps
     witness_drops: int = 12  # resting poses tried as evidence that the target grasp is achievable
+    max_com_offset_m: float = 0.03  # held and target grasps: centre of mass this close to the finger axis
 
 
 def _resting_pose(name: str, rng: np.random.Generator, upright: bool) -> np.ndarray:
@@ -116,6 +117,8 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
     """The scene with a held grasp (held targets) and a target grasp such that the problem needs a
     regrasp and is solvable in principle, or None:
 
+    - held and target grasps are ones the fingers can hold against gravity: the centre of mass lies
+      within `config.max_com_offset_m` of the finger axis;
     - the target can leave its start: a held grasp is a valid grasping operation (the fingers close
       on the object without sinking into it) with the target resting on the table; for a target on
       the table, one of the grasps the planner synthesises from its camera view is valid there;
@@ -137,7 +140,10 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
             return None
         return scene
 
-    checks = candidates[: config.max_grasps_checked]
+    p_OScm = get_asset(target).p_OScm
+    checks = [g for g in candidates if axis_distance(g, p_OScm) <= config.max_com_offset_m][: config.max_grasps_checked]
+    if not checks:
+        return None
     witnesses = _witness_poses(target, placed, rng, config.witness_drops)
     if held:
         draft = scene_with([SceneObject("target", target, grasp=checks[0])] + entries, checks[-1])
@@ -154,7 +160,7 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
         entries = [SceneObject("target", target, grasp=held_grasp)] + entries
         unreachable = [g for g in checks if not grasps_match(g, held_grasp)]
     else:
-        if not _pickable_as_perceived(draft, checker, config.max_grasps_checked):
+        if not _pickable_as_perceived(draft, checker):
             return None
         unreachable = [g for g in checks if not checker.check_grasp("target", g).success]
     for grasp in unreachable:
@@ -163,19 +169,25 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
     return None
 
 
-def _pickable_as_perceived(scene: Scene, checker, num_grasps: int) -> bool:
-    """Is one of the first `num_grasps` grasps synthesised from the target's partial cloud (the
-    scene's cameras, as the planner sees it) a valid grasping operation where the target lies?"""
+def _pickable_as_perceived(scene: Scene, checker) -> bool:
+    """Would the planner find a valid pick of the target where it lies? Among the grasps it
+    synthesises from the target's partial cloud (the scene's cameras) and screens (`PlannerConfig`:
+    the first `grasps_per_edge`, centroid near the finger axis), is one a valid grasping operation?"""
     from regrasp_tamp.perception import observe_objects
+    from regrasp_tamp.planner import PlannerConfig
     from regrasp_tamp.station import build_station
 
+    planner = PlannerConfig()
     station = build_station(scene)
     context = station.diagram.CreateDefaultContext()
     cloud = observe_objects(station, context)["target"]
     if len(cloud) < 32:
         return False
     X_WO = scene.object("target").X_WO
-    for candidate in synthesize_grasps(cloud, X_WO).candidates[:num_grasps]:
+    centroid_O = (cloud.mean(axis=0) - X_WO[:3, 3]) @ X_WO[:3, :3]
+    for candidate in synthesize_grasps(cloud, X_WO).candidates[: planner.grasps_per_edge]:
+        if axis_distance(candidate.grasp, centroid_O) > planner.max_centroid_offset_m:
+            continue
         if checker.screen_grasp("target", candidate.grasp, X_WO) is None and checker.check_grasp(
                 "target", candidate.grasp, X_WO=X_WO).success:
             return True

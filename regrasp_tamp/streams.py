@@ -60,7 +60,7 @@ class PlacementKey:
     object_name: str
     support: str
     support_pose_hash: int
-    object_pose_hash: int
+    object_orientation_hash: int
 
 
 class PlacementStream:
@@ -80,8 +80,10 @@ class PlacementStream:
     def placements(self, object_name: str, X_WO_now: np.ndarray, support: str,
                    support_cloud_W: np.ndarray) -> list[Placement]:
         """Placements of `object_name` (now at X_WO_now) on `support` whose cloud is given (W)."""
+        # The samplers centre both clouds, so placements depend on the object's orientation, not on
+        # where it is: one query serves every position of the object in the same orientation.
         key = PlacementKey(object_name, support, zlib.crc32(np.round(support_cloud_W[:8], 4).tobytes()),
-                           zlib.crc32(np.round(X_WO_now, 4).tobytes()))
+                           zlib.crc32(np.round(X_WO_now[:3, :3], 4).tobytes()))
         if key not in self._cache:
             with self.timer.time("placement_sampling"):
                 object_cloud = self.cloud_at(object_name, X_WO_now)

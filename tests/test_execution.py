@@ -66,13 +66,15 @@ def test_teaser_plan_executes_or_fails_with_a_reason(teaser, teaser_execution):
     execution = teaser_execution
     assert execution.steps and execution.steps[0].index == 1
     assert execution.wall_time_s < 60.0 and execution.sim_time_s > 0.0
+    off_plan = [r for r in execution.steps if not r.success]
+    if off_plan:  # the physics disagrees with the plan somewhere: the reason says where, naming the object
+        assert off_plan[0].reason in execution.reason
+        assert any(o.name in off_plan[0].reason for o in scene.objects), off_plan[0].reason
     if execution.success:
-        assert execution.reason == "" and len(execution.steps) == len(plan.steps)
+        assert len(execution.steps) == len(plan.steps)
         assert execution.grasp_position_error_m <= 0.005 and execution.grasp_angle_error_deg <= 5.0
-    else:  # the physics disagrees with the plan somewhere: say where, naming the object
-        failed = [r for r in execution.steps if not r.success]
-        assert failed and failed[0].reason == execution.reason
-        assert any(o.name in execution.reason for o in scene.objects), execution.reason
+    else:
+        assert "spoon" in execution.reason, execution.reason
 
 
 def test_held_spoon_is_carried_by_friction(teaser, teaser_execution):
