@@ -40,7 +40,7 @@ def benchmark_scenes(num: int, directory: Path = BENCH_SCENES_DIR, seed: int = B
 
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
-                          drake_check: bool = False) -> dict:
+                          drake_check: bool = False, closed_loop: bool = False) -> dict:
     """One row per (scene, method) and a summary per method."""
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig, solve_regrasp
@@ -63,8 +63,18 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                 execution = run_plan(plan, scene, seed=seed)
                 row["executed_success"] = execution.success
                 row["execution_reason"] = execution.reason
+                if closed_loop:
+                    from regrasp_tamp.closed_loop import execute_closed_loop
+
+                    looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=time_limit, seed=seed,
+                                                 planner=PlannerConfig(drake_check_plans=drake_check))
+                    row["executed_closed_loop_success"] = looped.success
+                    row["closed_loop_replans"] = looped.replans
+                    row["closed_loop_reason"] = looped.reason
             elif execute:
                 row["executed_success"] = False
+                if closed_loop:
+                    row["executed_closed_loop_success"] = False
             rows.append(row)
     summary = {}
     for method in methods:
@@ -79,8 +89,8 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                 stage: round(float(np.median([r["stage_times_s"].get(stage, 0.0) for r in mine])), 3)
                 for stage in STAGES},
         }
-        if execute:
-            summary[method]["executed_success_rate"] = round(
-                float(np.mean([r.get("executed_success", False) for r in mine])), 4) if mine else 0.0
+        for key in ("executed_success", "executed_closed_loop_success"):
+            if mine and key in mine[0]:
+                summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
     return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "drake_check": drake_check,
             "summary": summary, "rows": rows}

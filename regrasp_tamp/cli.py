@@ -230,8 +230,9 @@ def cmd_solve(args) -> int:
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(args.scene)
-    plan = solve_regrasp(scene, sampler=make_sampler(args.sampler), time_limit=args.time_limit, seed=args.seed,
-                         config=PlannerConfig(search=args.search, drake_check_plans=args.drake_check))
+    sampler = make_sampler(args.sampler)
+    config = PlannerConfig(search=args.search, drake_check_plans=args.drake_check)
+    plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
     for line in plan.summary_lines():
         print(line)
     if args.json:
@@ -245,13 +246,21 @@ def cmd_solve(args) -> int:
 
         meshcat = start_meshcat(args.port)
     executed = True
+    if args.closed_loop:
+        from regrasp_tamp.closed_loop import execute_closed_loop
+
+        looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed,
+                                     planner=config)
+        for line in looped.summary_lines():
+            print(line)
+        executed = looped.success
     if args.execute:
         from regrasp_tamp.execution import execute
 
         execution = execute(plan, scene, meshcat=meshcat, seed=args.seed)
         for line in execution.summary_lines():
             print(line)
-        executed = execution.success
+        executed = executed and execution.success
     elif meshcat is not None:
         from regrasp_tamp.playback import record_plan
 
@@ -272,12 +281,14 @@ def cmd_bench(args) -> int:
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
-    result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute,
-                                   drake_check=args.drake_check)
+    result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
+                                   drake_check=args.drake_check, closed_loop=args.closed_loop)
     if args.json:
         _print_json(result, args.json)
     for method, s in result["summary"].items():
         executed = f", executed {s['executed_success_rate']:.0%}" if "executed_success_rate" in s else ""
+        if "executed_closed_loop_success_rate" in s:
+            executed += f" ({s['executed_closed_loop_success_rate']:.0%} closed loop)"
         print(f"{method:10s} success {s['success_rate']:.0%}{executed}, median {s['median_time_s']:.1f} s, "
               f"mean {s['mean_steps']:.1f} steps ({result['scenes']} scenes)")
     return 0
@@ -426,6 +437,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan (or of its execution)")
     p.add_argument("--execute", action="store_true",
                    help="also execute the plan in Drake's physics (exit code 1 if the execution fails)")
+    p.add_argument("--closed-loop", action="store_true",
+                   help="also execute closed loop: re-plan from the real state after a placement drifts")
     p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned",
                    help="placement sampler (default learned)")
     p.add_argument("--search", choices=("best_first", "dfs"), default="best_first")
@@ -443,6 +456,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--execute", action="store_true", help="also execute every plan in simulation")
     p.add_argument("--drake-check", action="store_true", help="planner option: judge plans' placements in Drake")
+    p.add_argument("--closed-loop", action="store_true",
+                   help="also execute closed loop: re-plan from the real state after a placement drifts")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
     p.set_defaults(func=cmd_bench)

@@ -71,6 +71,7 @@ class ExecutionConfig:
     grasp_tol_deg: float = 5.0  # final grasp: approach direction against the target's
     pose_noise_m: float = 0.0  # with a seed: uniform xy noise on the resting objects' start poses
     stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
+    stop_on_drift: bool = False  # stop after a placement that went off plan (for re-planning, see closed_loop)
 
 
 @dataclass(frozen=True)
@@ -121,6 +122,9 @@ class Execution:
     sim_time_s: float
     wall_time_s: float
     config: ExecutionConfig = field(repr=False)
+    drifted: bool = False  # stopped (`stop_on_drift`) after a placement that went off plan
+    final_X_WO: dict = field(default_factory=dict, repr=False)  # every object's pose when the run ended
+    final_q: np.ndarray | None = field(default=None, repr=False)  # the arm's joint angles then
 
     def to_dict(self) -> dict:
         steps = [{"index": r.index, "kind": r.kind, "object": r.object_name, "support": r.support,
@@ -325,6 +329,9 @@ class _Probe:
     def opening(self) -> float:
         return float(sum(j.get_translation(self.plant_context) for j in self.fingers))
 
+    def q_arm(self) -> np.ndarray:
+        return self.plant.GetPositions(self.plant_context, self.station.arm).copy()
+
     def X_OC(self, name: str) -> np.ndarray:
         """The frame C midway between the finger faces (G shifted along x_G if the fingers are off
         centre), in the object frame O."""
@@ -421,9 +428,14 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
     config = config or ExecutionConfig()
     start = time.perf_counter()
 
-    def result(success: bool, reason: str, steps=(), grasp=None, errors=(np.inf, np.inf), sim_time=0.0):
+    def result(success: bool, reason: str, steps=(), grasp=None, errors=(np.inf, np.inf), sim_time=0.0,
+               drifted: bool = False):
+        final = {} if probe is None else {o.name: probe.X_WO(o.name) for o in scene.objects}
+        q = None if probe is None else probe.q_arm()
         return Execution(success, reason, tuple(steps), grasp, errors[0], errors[1], sim_time,
-                         time.perf_counter() - start, config)
+                         time.perf_counter() - start, config, drifted, final, q)
+
+    probe = None
 
     if not plan.success:
         return result(False, f"nothing to execute: the plan failed ({plan.reason})")
@@ -442,6 +454,8 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
             records.append(_run_step(i, step, t0, simulator, probe, config, scene))
             if not records[-1].in_hand and config.stop_on_loss:
                 return result(False, records[-1].reason, records, sim_time=context.get_time())
+            if config.stop_on_drift and step.kind == "place" and not records[-1].success and i < len(plan.steps):
+                return result(False, records[-1].reason, records, sim_time=context.get_time(), drifted=True)
         off_plan = [r for r in records if not r.success]
         first = f" (first off-plan step: {off_plan[0].reason})" if off_plan else ""
         target = scene.target_object

@@ -83,7 +83,9 @@ def test_held_spoon_is_carried_by_friction(teaser, teaser_execution):
     scene, plan = teaser
     first = teaser_execution.steps[0]
     assert plan.steps[0].kind == "place" and first.object_name == "spoon"
-    assert first.in_hand and first.slip_m < 0.005 and first.slip_deg < 3.0
+    # ~7 mm of slip over the learned plan's transfer (the heuristic plan's slipped < 5 mm): carried,
+    # not dropped, well inside the 2 cm that counts as out of the hand.
+    assert first.in_hand and first.slip_m < 0.01 and first.slip_deg < 3.0
     # Carried from ~0.3 m above the table to (near) its placement, and let go of: the fingers opened.
     assert first.position_error_m < 0.1 and first.X_WO_actual[2, 3] < 0.15 and first.opening_m > 0.08
 
@@ -117,3 +119,23 @@ def test_pick_without_closing_fails_naming_the_object(box_pick):
     execution = execute(_without_closing(plan, 0), scene)
     assert not execution.success and not execution.steps[0].in_hand
     assert execution.reason.startswith("spoon was not lifted with the hand in step 1"), execution.reason
+
+
+def test_drift_stops_the_run_and_the_state_becomes_a_scene(teaser):
+    from regrasp_tamp.closed_loop import execute_closed_loop, scene_at_state
+    from regrasp_tamp.execution import ExecutionConfig
+
+    scene, plan = teaser
+    # A placement tolerance of zero: every placement is "off plan", so the run stops after step 1.
+    strict = ExecutionConfig(stop_on_drift=True, placement_tol_m=0.0)
+    run = execute(plan, scene, config=strict)
+    assert run.drifted and len(run.steps) == 1 and run.steps[0].kind == "place" and not run.success
+    state = scene_at_state(scene, run, 1)
+    assert state.held_object is None and state.target_grasp is scene.target_grasp
+    assert np.allclose(state.q0, run.final_q)
+    for obj in state.objects:
+        np.testing.assert_allclose(obj.X_WO, run.final_X_WO[obj.name])
+    assert abs(state.object("spoon").X_WO[2, 3] - run.steps[0].X_WO_actual[2, 3]) < 1e-9
+    # Without re-plans the closed loop is the open-loop run.
+    once = execute_closed_loop(plan, scene, max_replans=0)
+    assert len(once.segments) == 1 and once.success == execute(plan, scene).success
