@@ -123,8 +123,8 @@ class _Search:
     # ---- edges ------------------------------------------------------------------------------
 
     def supports_for(self, node: Node, mover: str) -> Iterator[tuple[str, np.ndarray]]:
-        """(support name, support cloud in W) for placing `mover`: other resting objects, then the
-        free table spots ("table@k"; each spot gets the placements on one table patch, shifted)."""
+        """(support name, its cloud in W) for placing `mover`, for the other resting objects; then
+        ("table@k", the spot's xy) for the free table spots (see `sampled`)."""
         others = {n: X for n, X in node.poses.items() if n != mover}
         for name, X in sorted(others.items(), key=lambda item: item[0] == self.target):
             if node.supports.get(name) == mover:
