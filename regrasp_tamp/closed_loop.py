@@ -3,7 +3,8 @@
     run = execute_closed_loop(plan, scene, sampler=sampler)
 
 The plan is executed (`execution.execute`) until a placement goes off plan (the object settled
-elsewhere, a support was pushed); the simulation's state there (every object's pose and the
+elsewhere by more than the target grasp's own tolerance, 5 mm / 5 deg: the plan's later grasps
+of it would miss by that much; or a support was pushed); the simulation's state there (every object's pose and the
 arm's joint angles, the hand empty and open) becomes a new scene with the same target and target
 grasp, the planner perceives it through the scene's cameras and plans again, and the new plan
 runs from that state. At most `max_replans` times; the run succeeds when the last segment ends
@@ -55,9 +56,11 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
                         config: ExecutionConfig | None = None) -> ClosedLoopExecution:
     """Run `plan`, re-planning (with `sampler`, `time_limit` per re-plan) after each drifted placement."""
     config = config or ExecutionConfig()
+    watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, config.grasp_tol_m),
+                                   placement_tol_deg=min(config.placement_tol_deg, config.grasp_tol_deg))
     segments: list[tuple[Plan, Execution]] = []
     for k in range(max_replans + 1):
-        run = execute(plan, scene, seed=seed, config=dataclasses.replace(config, stop_on_drift=k < max_replans))
+        run = execute(plan, scene, seed=seed, config=dataclasses.replace(watchful, stop_on_drift=k < max_replans))
         segments.append((plan, run))
         if not run.drifted:
             return ClosedLoopExecution(run.success, run.reason, tuple(segments))
