@@ -8,8 +8,10 @@ The scenes are generated once by `scene_gen.generate_scene` (fixed seed) and kep
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from tqdm import tqdm
@@ -17,6 +19,9 @@ from tqdm import tqdm
 from regrasp_tamp.paths import REPO_ROOT
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.streams import STAGES
+
+if TYPE_CHECKING:
+    from regrasp_tamp.planner import PlannerConfig
 
 BENCH_SCENES_DIR = REPO_ROOT / "benchmarks" / "scenes"
 BENCH_SEED = 2021
@@ -40,11 +45,12 @@ def benchmark_scenes(num: int, directory: Path = BENCH_SCENES_DIR, seed: int = B
 
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
-                          drake_check: bool = False, closed_loop: bool = False) -> dict:
+                          closed_loop: bool = False, planner: PlannerConfig | None = None) -> dict:
     """One row per (scene, method) and a summary per method."""
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 
+    planner = planner or PlannerConfig()
     scenes = benchmark_scenes(num_scenes)
     samplers = {m: make_sampler(m) for m in methods}
     rows = []
@@ -52,7 +58,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
         for method, sampler in samplers.items():
             start = time.perf_counter()
             plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed,
-                                 config=PlannerConfig(drake_check_plans=drake_check))
+                                 config=planner)
             row = {"scene": scene.name, "method": method, "success": plan.success, "steps": plan.num_steps,
                    "placements": plan.num_placements, "time_s": round(time.perf_counter() - start, 3),
                    "stage_times_s": {k: round(v, 3) for k, v in plan.timings_s.items()}, "graph": plan.graph,
@@ -67,7 +73,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                     from regrasp_tamp.closed_loop import execute_closed_loop
 
                     looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=time_limit, seed=seed,
-                                                 planner=PlannerConfig(drake_check_plans=drake_check))
+                                                 planner=planner)
                     row["executed_closed_loop_success"] = looped.success
                     row["closed_loop_replans"] = looped.replans
                     row["closed_loop_reason"] = looped.reason
@@ -92,5 +98,5 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
         for key in ("executed_success", "executed_closed_loop_success"):
             if mine and key in mine[0]:
                 summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
-    return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "drake_check": drake_check,
+    return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "planner": dataclasses.asdict(planner),
             "summary": summary, "rows": rows}

@@ -281,8 +281,11 @@ def cmd_bench(args) -> int:
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
+    from regrasp_tamp.planner import PlannerConfig
+
+    planner = PlannerConfig(drake_check_plans=args.drake_check)
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
-                                   drake_check=args.drake_check, closed_loop=args.closed_loop)
+                                   closed_loop=args.closed_loop, planner=planner)
     if args.json:
         _print_json(result, args.json)
     for method, s in result["summary"].items():

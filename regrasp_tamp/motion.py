@@ -29,7 +29,7 @@ from __future__ import annotations
 import enum
 import functools
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from ompl import base as ob
@@ -69,8 +69,16 @@ class MotionConfig:
     velocity_limit_rad_s: float = JOINT_VELOCITY_LIMIT_RAD_S
     acceleration_limit_rad_s2: float = 3.0  # not in the UR5 manual; a moderate value
     toppra_limit_fraction: float = 0.95
+    # Carrying an object held by friction alone: at full speed a long tool is flung out of the fingers.
+    carry_velocity_limit_rad_s: float = 1.0
+    carry_acceleration_limit_rad_s2: float = 1.0
     max_refinements: int = 2  # densifications of the smooth curve before the rest-to-rest polyline
     max_attempts: int = 2  # plans (each finer) when even the polyline fails the re-check
+
+    def carrying(self) -> MotionConfig:
+        """These settings with the carrying limits as the velocity and acceleration limits."""
+        return replace(self, velocity_limit_rad_s=self.carry_velocity_limit_rad_s,
+                       acceleration_limit_rad_s2=self.carry_acceleration_limit_rad_s2)
 
 
 @dataclass(frozen=True)

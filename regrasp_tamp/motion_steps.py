@@ -2,6 +2,7 @@
 
 A pick: transit (empty hand, open) to the pre-grasp, straight approach, close, straight lift.
 A place: transfer (object in hand) to the pre-place, straight descent, open, straight retreat.
+With the object in the hand (lift, transfer, descent) the arm keeps to `MotionConfig.carrying()`.
 The straight segments were checked densely when the operations were certified; transit and
 transfer come from the motion planner, which re-checks every trajectory densely before use.
 """
@@ -30,22 +31,22 @@ class MotionSteps:
         self.config = MotionConfig(planning_time_s=time_limit_s)
         self.failures: list[str] = []
 
-    def _free(self, q_a: np.ndarray, q_b: np.ndarray, opening: float) -> Trajectory | None:
+    def _free(self, q_a: np.ndarray, q_b: np.ndarray, opening: float, config: MotionConfig) -> Trajectory | None:
         """A planned, densely re-checked motion in the world's current state."""
         with self.timer.time("motion"):
-            result = plan_motion(self.world, q_a, q_b, self.config)
+            result = plan_motion(self.world, q_a, q_b, config)
         if not result.success:
             self.failures.append(result.message)
             return None
         return self._sampled(result.trajectory, opening)
 
-    def _line(self, qs: list[np.ndarray], opening: float) -> Trajectory:
+    def _line(self, qs: list[np.ndarray], opening: float, config: MotionConfig) -> Trajectory:
         """Timing of a straight joint segment that the operation checks already certified."""
         with self.timer.time("motion"):
-            trajectory = time_parameterize(np.array(qs), self.config, smooth=False)
+            trajectory = time_parameterize(np.array(qs), config, smooth=False)
         if trajectory is None:  # Toppra failed on a plain segment: fall back to a slow constant speed
             qs = np.array(qs)
-            duration = max(0.5, float(np.abs(qs[-1] - qs[0]).max()) / (0.25 * self.config.velocity_limit_rad_s))
+            duration = max(0.5, float(np.abs(qs[-1] - qs[0]).max()) / (0.25 * config.velocity_limit_rad_s))
             return Trajectory(np.array([0.0, duration]), qs[[0, -1]], np.full(2, opening))
         return self._sampled(trajectory, opening)
 
@@ -63,12 +64,12 @@ class MotionSteps:
             world.set_held(None)
             world.set_arrangement(poses)
             world.set_gripper_opening(op.approach_opening_m)
-            transit = self._free(q_from, op.q_pregrasp, op.approach_opening_m)
+            transit = self._free(q_from, op.q_pregrasp, op.approach_opening_m, self.config)
             if transit is None:
                 return None
-            approach = self._line([op.q_pregrasp, op.q_grasp], op.approach_opening_m)
+            approach = self._line([op.q_pregrasp, op.q_grasp], op.approach_opening_m, self.config)
         close = _hold(op.q_grasp, op.approach_opening_m, op.grasp.width)
-        lift = self._line([op.q_grasp, op.q_lift], op.grasp.width)
+        lift = self._line([op.q_grasp, op.q_lift], op.grasp.width, self.config.carrying())
         return Step("pick", op.object_name, op.grasp, op.X_WO, Trajectory.concatenate([transit, approach, close, lift]))
 
     def place_step(self, q_from: np.ndarray, op: PlaceOperation, grasp: Grasp, parent: Node,
@@ -77,11 +78,11 @@ class MotionSteps:
         with world.scoped():
             world.set_arrangement({n: X for n, X in parent.poses.items() if n != op.object_name})
             world.set_held(HeldObject(op.object_name, grasp))
-            transfer = self._free(q_from, op.q_preplace, grasp.width)
+            transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
             if transfer is None:
                 return None
-        descent = self._line([op.q_preplace, op.q_place], grasp.width)
+        descent = self._line([op.q_preplace, op.q_place], grasp.width, self.config.carrying())
         release = _hold(op.q_place, grasp.width, op.release_opening_m)
-        retreat = self._line([op.q_place, op.q_retreat], op.release_opening_m)
+        retreat = self._line([op.q_place, op.q_retreat], op.release_opening_m, self.config)
         return Step("place", op.object_name, grasp, op.X_WO,
                     Trajectory.concatenate([transfer, descent, release, retreat]), support)

@@ -32,6 +32,7 @@ from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOpera
 from regrasp_tamp.placement.geometry import yaw_matrix
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
+from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
@@ -45,13 +46,15 @@ class PlannerConfig:
     threshold: float = 0.8
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
-    max_centroid_offset_m: float = 0.04  # picks: the cloud's centroid this close to the finger axis
+    max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
     certify_placements: bool = True  # physics-check each placement before its edge is built (`certified`)
     max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
+    recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
+    drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
     resting_views: int = 2  # resting orientations of a hull tried as sampler views (see `views`)
     min_approach_down: float = 0.3  # ... when the constraining grasp's approach has z_W below minus this
     motion_time_limit_s: float = 5.0
@@ -253,20 +256,24 @@ class _Search:
         return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
-        """The placement if it holds in physics (the dataset's PyBullet protocol, on the scene's
-        models); else, if the object comes to rest on the same support nearby (a tilted proposal
-        that falls flat), that resting pose once it passes the protocol itself; else None."""
-        from regrasp_tamp.stability import bullet_oracle
-
+        """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
+        the scene's models), if it passes the protocol; a proposal that fails it by settling on the
+        same support nearby (a tilted proposal that falls flat) gets a second check from its resting
+        pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
+        (`BulletOracle.recovers`). (The protocol lets a stable object move up to 3 cm / 30 deg: the
+        rest pose, not the proposal, is where a later pick will find it.)"""
         with self.timer.time("placement_check"):
             obj, support_asset, X_WS = self.oracle_frame(node, placement)
             result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO)
-            if result.stable:
-                return placement
-            if (result.reason not in ("toppled", "slid", "not_settled")
-                    or result.object_translation_m > self.config.max_settle_shift_m):
-                return None
-            if not bullet_oracle().check(obj, support_asset, result.X_SO_rest).stable:
+            if not result.stable:
+                if (result.reason not in ("toppled", "slid", "not_settled")
+                        or result.object_translation_m > self.config.max_settle_shift_m):
+                    return None
+                result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
+                if not result.stable:
+                    return None
+            tilt = self.config.recovery_tilt_deg
+            if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
                 return None
             return Placement(placement.object_name, placement.support, X_WS @ result.X_SO_rest, placement.score)
 
@@ -280,15 +287,19 @@ class _Search:
         return get_asset(self.assets[placement.object_name]), get_asset(self.assets[support]), node.poses[support]
 
     def holds_in_drake(self, edge: Edge) -> bool:
-        """The edge's placement judged once more by the protocol in Drake's hydroelastic physics (the
-        engine plans are executed in; ~1 s a check, so only for the edges of a candidate plan)."""
+        """Whether Drake's hydroelastic physics (the engine plans are executed in) agrees with the
+        edge's placement: the protocol passes there too and the object comes to rest within
+        `drake_agreement` of the planned pose (~1 s a check, so only for a candidate plan's edges)."""
         if edge.child not in self._drake_verdicts:
             from regrasp_tamp.stability_drake import DrakeOracle
 
             with self.timer.time("placement_check"):
                 obj, support_asset, X_WS = self.oracle_frame(self.nodes[edge.parent], edge.placement)
-                result = DrakeOracle().check(obj, support_asset, np.linalg.inv(X_WS) @ edge.placement.X_WO)
-            self._drake_verdicts[edge.child] = result.stable
+                X_SO = np.linalg.inv(X_WS) @ edge.placement.X_WO
+                result = DrakeOracle().check(obj, support_asset, X_SO)
+                shift_m, turn_deg = pose_change(X_SO, result.X_SO_rest)
+                tol_m, tol_deg = self.config.drake_agreement
+            self._drake_verdicts[edge.child] = result.stable and shift_m <= tol_m and turn_deg <= tol_deg
         return self._drake_verdicts[edge.child]
 
     def world_pose(self, node: Node, name: str) -> np.ndarray:
@@ -302,11 +313,11 @@ class _Search:
             with self.timer.time("edges"):
                 self.set_world(node)
                 X_from, ops = node.poses[mover], []
-                centre_O = self.cloud_centroid_O(mover)
+                p_OScm = get_asset(self.assets[mover]).p_OScm
                 for candidate in self.grasps.candidates(mover)[: self.config.grasps_per_edge]:
                     if time.perf_counter() > self.deadline:
                         break
-                    if axis_distance(candidate.grasp, centre_O) > self.config.max_centroid_offset_m:
+                    if axis_distance(candidate.grasp, p_OScm) > self.config.max_com_offset_m:
                         continue  # gravity's lever arm about the finger axis: it would turn in the hand
                     if self.checker.screen_grasp(mover, candidate.grasp, X_from) is not None:
                         continue
@@ -315,11 +326,6 @@ class _Search:
                         ops.append(op)
             self._picks[key] = ops
         return self._picks[key]
-
-    def cloud_centroid_O(self, name: str) -> np.ndarray:
-        """The centroid of `name`'s observed cloud in its frame O (the best guess of its centre of mass)."""
-        X_WO = self.placements.observed[name]
-        return (self.placements.clouds_W[name].mean(axis=0) - X_WO[:3, 3]) @ X_WO[:3, :3]
 
     def make_edge(self, node: Node, mover: str, placement: Placement):
         """A valid (pick, place) pair moving `mover` to `placement`, or None."""

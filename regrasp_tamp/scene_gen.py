@@ -172,7 +172,7 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
 def _pickable_as_perceived(scene: Scene, checker) -> bool:
     """Would the planner find a valid pick of the target where it lies? Among the grasps it
     synthesises from the target's partial cloud (the scene's cameras) and screens (`PlannerConfig`:
-    the first `grasps_per_edge`, centroid near the finger axis), is one a valid grasping operation?"""
+    the first `grasps_per_edge`, centre of mass near the finger axis), is one a valid grasping operation?"""
     from regrasp_tamp.perception import observe_objects
     from regrasp_tamp.planner import PlannerConfig
     from regrasp_tamp.station import build_station
@@ -184,9 +184,9 @@ def _pickable_as_perceived(scene: Scene, checker) -> bool:
     if len(cloud) < 32:
         return False
     X_WO = scene.object("target").X_WO
-    centroid_O = (cloud.mean(axis=0) - X_WO[:3, 3]) @ X_WO[:3, :3]
+    p_OScm = get_asset(scene.object("target").asset).p_OScm
     for candidate in synthesize_grasps(cloud, X_WO).candidates[: planner.grasps_per_edge]:
-        if axis_distance(candidate.grasp, centroid_O) > planner.max_centroid_offset_m:
+        if axis_distance(candidate.grasp, p_OScm) > planner.max_com_offset_m:
             continue
         if checker.screen_grasp("target", candidate.grasp, X_WO) is None and checker.check_grasp(
                 "target", candidate.grasp, X_WO=X_WO).success:

@@ -6,11 +6,14 @@ import time
 import numpy as np
 import yaml
 
+from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.grasping import grasps_match
+from regrasp_tamp.motion import MotionConfig
 from regrasp_tamp.placement import HeuristicSampler
-from regrasp_tamp.plan import Plan
+from regrasp_tamp.plan import TABLE, Plan
 from regrasp_tamp.planner import solve_regrasp
 from regrasp_tamp.scene import Scene
+from regrasp_tamp.stability import bullet_oracle, pose_change
 
 
 def _scene_with(teaser_path, tmp_path, mutate) -> Scene:
@@ -67,6 +70,35 @@ def test_trajectories_are_continuous_and_within_limits(teaser_plan):
         if q_prev is not None:
             np.testing.assert_allclose(traj.q[0], q_prev, atol=1e-6)  # each step starts where the last ended
         q_prev = traj.q[-1]
+
+
+def test_the_arm_slows_down_while_it_holds_an_object(teaser_plan):
+    _, plan = teaser_plan
+    carry = MotionConfig().carry_velocity_limit_rad_s
+    for step in plan.steps:
+        traj = step.trajectory
+        held = traj.opening <= step.grasp.width + 1e-9  # the fingers at (or inside) the grasp width
+        velocity = np.abs(np.diff(traj.q, axis=0)).max(axis=1) / np.diff(traj.times)
+        both = held[:-1] & held[1:]
+        assert velocity[both].max() <= carry + 1e-6
+
+
+def test_planned_placements_are_where_physics_brings_them_to_rest(teaser_plan):
+    """`certified` replaces a proposal by its resting pose: the plan's placements do not move."""
+    scene, plan = teaser_plan
+    for step in plan.steps:
+        if step.kind != "place":
+            continue
+        obj = get_asset(scene.object(step.object_name).asset)
+        if step.support == TABLE:
+            support, X_WS = None, np.eye(4)
+            X_WS[2, 3] = scene.X_WT[2, 3]
+        else:
+            support, X_WS = get_asset(scene.object(step.support).asset), scene.object(step.support).X_WO
+        X_SO = np.linalg.inv(X_WS) @ step.X_WO
+        result = bullet_oracle().check(obj, support, X_SO)
+        shift_m, turn_deg = pose_change(X_SO, result.X_SO_rest)
+        assert result.stable and shift_m < 0.003 and turn_deg < 2.0, (step.describe(), shift_m, turn_deg)
 
 
 def test_plan_round_trips_through_json(teaser_plan, tmp_path):

@@ -42,6 +42,14 @@ def test_spoon_balanced_edge_on_on_a_mug_rim_is_unstable(oracle):
     assert not result.stable and result.reason in ("toppled", "fell_off", "slid")
 
 
+def test_a_hammer_balanced_on_its_handle_does_not_recover_from_a_tilt(oracle):
+    hammer = get_asset("hammer_00")  # steel head at +x_O
+    flat = pose([0, 0, 0])
+    assert oracle.check(hammer, None, flat).stable and oracle.recovers(hammer, None, flat)
+    upright = pose([0, 0, -hammer.mesh.bounds[0, 0]], [0, -np.pi / 2, 0])  # x_O up: head up, on the handle's end
+    assert not oracle.recovers(hammer, None, upright, tilt_deg=3.0)
+
+
 def test_fork_floating_above_a_box_is_unstable(oracle):
     box = get_asset("box_01")  # a closed carton
     result = oracle.check(get_asset("fork_00"), box, pose([0, 0, box.extents_m[2] + 0.05]))
