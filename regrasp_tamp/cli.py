@@ -12,6 +12,9 @@ from regrasp_tamp.paths import SCENES_DIR
 DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
 
 
+PLANNER_HELP = "set a PlannerConfig field (repeatable), e.g. --planner recovery_tilt_deg=5"
+
+
 def _print_json(data, out: str | None = None) -> None:
     text = json.dumps(data, indent=2)
     if out:
@@ -224,14 +227,39 @@ def cmd_train(args) -> int:
     return 0
 
 
+def _planner_config(args, **chosen):
+    """PlannerConfig from the flags in `chosen` and the `--planner KEY=VALUE` overrides (YAML values)."""
+    import dataclasses
+
+    import yaml
+
+    from regrasp_tamp.planner import PlannerConfig
+
+    defaults = {f.name: f.default for f in dataclasses.fields(PlannerConfig)}
+    for item in args.planner or []:
+        key, sep, text = item.partition("=")
+        if not sep or key not in defaults:
+            raise ValueError(f"--planner {item!r}: expected KEY=VALUE with KEY one of {sorted(defaults)}")
+        value = yaml.safe_load(text)
+        kind = type(defaults[key])
+        if isinstance(defaults[key], tuple) and isinstance(value, list):
+            value = tuple(tuple(v) if isinstance(v, list) else v for v in value)
+        elif kind is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, kind):
+            raise ValueError(f"--planner {item!r}: {key} must be of type {kind.__name__}, not {text!r}")
+        chosen[key] = value
+    return PlannerConfig(**chosen)
+
+
 def cmd_solve(args) -> int:
     from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.planner import PlannerConfig, solve_regrasp
+    from regrasp_tamp.planner import solve_regrasp
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(args.scene)
     sampler = make_sampler(args.sampler)
-    config = PlannerConfig(search=args.search, drake_check_plans=args.drake_check)
+    config = _planner_config(args, search=args.search, drake_check_plans=args.drake_check)
     plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
     for line in plan.summary_lines():
         print(line)
@@ -281,9 +309,7 @@ def cmd_bench(args) -> int:
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
-    from regrasp_tamp.planner import PlannerConfig
-
-    planner = PlannerConfig(drake_check_plans=args.drake_check)
+    planner = _planner_config(args, drake_check_plans=args.drake_check)
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
                                    closed_loop=args.closed_loop, planner=planner)
     if args.json:
@@ -448,6 +474,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--drake-check", action="store_true",
                    help="also judge a candidate plan's placements in Drake's physics (~1 s each) before accepting it")
     p.add_argument("--time-limit", type=float, default=60.0, help="planning time limit in seconds (default 60)")
+    p.add_argument("--planner", action="append", metavar="KEY=VALUE", help=PLANNER_HELP)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
     p.set_defaults(func=cmd_solve)
@@ -461,6 +488,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--drake-check", action="store_true", help="planner option: judge plans' placements in Drake")
     p.add_argument("--closed-loop", action="store_true",
                    help="also execute closed loop: re-plan from the real state after a placement drifts")
+    p.add_argument("--planner", action="append", metavar="KEY=VALUE", help=PLANNER_HELP)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
     p.set_defaults(func=cmd_bench)

@@ -289,6 +289,17 @@ class CollisionWorld:
         finally:
             self._restore(saved)
 
+    @contextmanager
+    def padded(self, padding_m: float) -> Iterator[CollisionWorld]:
+        """Inside the block, the gripper's palm and a held object (its shapes ride on the palm's
+        body) count as colliding within `padding_m` of the environment."""
+        saved = np.array(self.checker.GetPaddingMatrix())  # a copy: the getter returns a view
+        self.checker.SetPaddingOneRobotBodyAllEnvironmentPairs(self.gripper_base.index(), padding_m)
+        try:
+            yield self
+        finally:
+            self.checker.SetPaddingMatrix(saved)
+
     # ---- configurations --------------------------------------------------------------------
 
     def full_q(self, q: np.ndarray) -> np.ndarray:

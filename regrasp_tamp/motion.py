@@ -72,6 +72,7 @@ class MotionConfig:
     # Carrying an object held by friction alone: at full speed a long tool is flung out of the fingers.
     carry_velocity_limit_rad_s: float = 1.0
     carry_acceleration_limit_rad_s2: float = 1.0
+    carry_clearance_m: float = 0.02  # transfers: palm and held object this far from the environment
     max_refinements: int = 2  # densifications of the smooth curve before the rest-to-rest polyline
     max_attempts: int = 2  # plans (each finer) when even the polyline fails the re-check
 

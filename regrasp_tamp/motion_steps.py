@@ -2,7 +2,9 @@
 
 A pick: transit (empty hand, open) to the pre-grasp, straight approach, close, straight lift.
 A place: transfer (object in hand) to the pre-place, straight descent, open, straight retreat.
-With the object in the hand (lift, transfer, descent) the arm keeps to `MotionConfig.carrying()`.
+With the object in the hand (lift, transfer, descent) the arm keeps to `MotionConfig.carrying()`,
+and the transfer keeps the palm and the object `carry_clearance_m` from everything else where it
+can (the object may sit a few degrees off its planned grasp: a long tool's tip then hangs lower).
 The straight segments were checked densely when the operations were certified; transit and
 transfer come from the motion planner, which re-checks every trajectory densely before use.
 """
@@ -78,7 +80,10 @@ class MotionSteps:
         with world.scoped():
             world.set_arrangement({n: X for n, X in parent.poses.items() if n != op.object_name})
             world.set_held(HeldObject(op.object_name, grasp))
-            transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
+            with world.padded(self.config.carry_clearance_m):
+                transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
+            if transfer is None:  # e.g. the lift ends closer than that to a support: without the margin
+                transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
             if transfer is None:
                 return None
         descent = self._line([op.q_preplace, op.q_place], grasp.width, self.config.carrying())

@@ -81,6 +81,23 @@ def test_transfer_carries_the_spoon_around_the_mug(setup):
     assert world.held is None  # plan_transfer leaves the world as it found it
 
 
+def test_padding_keeps_the_palm_and_a_held_object_off_the_environment(setup):
+    world, ik, held, _ = setup
+    p = world.object_pose("mug")[:3, 3]
+    with world.scoped():
+        world.set_held(held)
+        q = ik.solve(down(p[0], p[1] + 0.2, 0.09)).q
+        gaps = [c.distance_m for c in world.contacts(q, 0.1)
+                if c.robot_body.startswith("gripper_base") and c.other_body in ("table_top", "mug")]
+        gap = min(gaps)
+        assert 0.015 < gap < 0.08 and world.is_collision_free(q)
+        with world.padded(gap - 0.01):
+            assert world.is_collision_free(q)
+        with world.padded(gap + 0.01):
+            assert not world.is_collision_free(q)
+        assert world.is_collision_free(q)  # the padding is gone after the block
+
+
 def test_recheck_catches_a_trajectory_through_the_mug(setup):
     world, _, _, (a, b) = setup
     through = time_parameterize(np.array([a, b]), MotionConfig(), smooth=False)

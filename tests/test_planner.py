@@ -140,3 +140,17 @@ def test_plan_is_reproducible_under_a_seed(teaser_plan):
         np.testing.assert_allclose(a.X_WO, b.X_WO, atol=1e-9)
         np.testing.assert_allclose(a.grasp.p_Op, b.grasp.p_Op, atol=1e-9)
         np.testing.assert_allclose(a.trajectory.q[-1], b.trajectory.q[-1], atol=1e-6)
+
+
+def test_planner_settings_from_the_command_line(tmp_path, capsys):
+    from regrasp_tamp.cli import main
+
+    out = tmp_path / "bench.json"
+    args = ["bench", "regrasp", "--scenes", "1", "--methods", "random", "--time-limit", "0.1"]
+    assert main([*args, "--planner", "recovery_tilt_deg=5", "--planner", "max_depth=2", "--json", str(out)]) == 0
+    planner = json.loads(out.read_text())["planner"]
+    assert planner["recovery_tilt_deg"] == 5.0 and planner["max_depth"] == 2
+    assert main([*args, "--planner", "no_such_setting=1"]) == 2
+    assert main([*args, "--planner", "max_depth=deep"]) == 2
+    err = capsys.readouterr().err
+    assert "no_such_setting" in err and "max_depth must be of type int" in err
