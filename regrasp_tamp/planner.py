@@ -46,8 +46,6 @@ class PlannerConfig:
     threshold: float = 0.8
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
-    picks_ranked: int = 8  # a resting object's placements are ranked by whether one of its first picks suits them
-    bisector_views: int = 2  # picks of the target that each add a sampler view (see `views`)
     max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
@@ -204,28 +202,18 @@ class _Search:
         """Poses X_WO in which the mover's cloud is shown to the placement sampler. Where it is; and,
         for each grasp that constrains its placement, turned so that grasp approaches straight down,
         and turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
-        from above; for the target, also turned so that the bisector of the approaches of the grasp
-        that would move it (the held one, or each of its first `bisector_views` picks here) and of
-        the target grasp points down, so that both come from above. (Samplers mostly keep the
-        orientation they are shown; a grasp on a table-top object must come from above.)"""
+        from above. (Samplers mostly keep the orientation they are shown; a grasp on a table-top
+        object must come from above.)"""
         X_now = self.world_pose(node, mover)
         views = [X_now]
         for grasp in self.constraining_grasps(node, mover):
             X_OG = X_OG_from_grasp(grasp)
-            views.append(pointing_down(X_now, X_OG[:3, 2]))
+            views.append(approach_down(X_now, X_OG))
             for R_WO in self.resting_orientations(mover):
                 if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
                     X = X_now.copy()
                     X[:3, :3] = R_WO
                     views.append(X)
-        if mover == self.target:  # where the grasp that moves it and the target grasp both come from above
-            moving = [node.held_grasp] if node.held == mover else [
-                op.grasp for op in self.picks(node, mover)[: self.config.bisector_views]]
-            b_O = X_OG_from_grasp(self.scene.target_grasp)[:3, 2]
-            for grasp in moving:
-                bisector_O = X_OG_from_grasp(grasp)[:3, 2] + b_O
-                if np.linalg.norm(bisector_O) > 1e-6:
-                    views.append(pointing_down(X_now, bisector_O))
         return views
 
     def resting_orientations(self, name: str) -> list[np.ndarray]:
@@ -242,10 +230,8 @@ class _Search:
 
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
-        about z_W as well, ranked by the grasps whose closed-form screen fails there, the most
-        binding first: for an object at rest, all of its first `picks_ranked` picks at this node
-        (an edge needs one of them to place it); then the `constraining_grasps`; then by score.
-        None for an object at rest that has no pick here."""
+        about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
+        first), then by score."""
         with self.timer.time("nodes"):
             asset = self.assets[mover]
             r_mover = self.radius[mover]
@@ -260,20 +246,14 @@ class _Search:
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
-        resting = node.held != mover
-        picks = [op.grasp for op in self.picks(node, mover)[: self.config.picks_ranked]] if resting else []
-        if not out or (resting and not picks):
-            return []
         grasps = self.constraining_grasps(node, mover)
-
-        def fails(grasp: Grasp, placement: Placement) -> bool:
-            return self.checker.screen_grasp(mover, grasp, placement.X_WO) is not None
-
+        if not grasps or not out:
+            return out
         with self.timer.time("edges"):
             self.set_world(node)
-            keys = [((all(fails(g, p) for g in picks),) if resting else ()) + tuple(fails(g, p) for g in grasps)
-                    + (-p.score,) for p in out]
-        return [out[k] for k in sorted(range(len(out)), key=keys.__getitem__)]
+            fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
+        order = sorted(range(len(out)), key=lambda k: (*fails[k], -out[k].score))
+        return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
         """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
@@ -437,9 +417,9 @@ def _turned(X_WO: np.ndarray, asset: str, num: int) -> list[np.ndarray]:
     return out
 
 
-def pointing_down(X_WO: np.ndarray, v_O: np.ndarray) -> np.ndarray:
-    """X_WO turned about its origin by the smallest rotation that points the direction v_O (in O) along -z_W."""
-    a = X_WO[:3, :3] @ (v_O / np.linalg.norm(v_O))
+def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
+    """X_WO turned about its origin by the smallest rotation that points G's approach axis z_G along -z_W."""
+    a = X_WO[:3, :3] @ X_OG[:3, 2]
     down = np.array([0.0, 0.0, -1.0])
     axis = np.cross(a, down)
     s, c = np.linalg.norm(axis), float(np.dot(a, down))
