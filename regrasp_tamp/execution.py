@@ -451,7 +451,12 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
     records: list[StepRecord] = []
     try:
         for i, (step, t0) in enumerate(zip(plan.steps, timeline.starts), start=1):
-            records.append(_run_step(i, step, t0, simulator, probe, config, scene))
+            try:
+                records.append(_run_step(i, step, t0, simulator, probe, config, scene))
+            except RuntimeError as err:  # e.g. an object flung off the table until its pose is no longer finite
+                message = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+                return result(False, f"the simulation failed during step {i} ({step.describe()}): {message}",
+                              records, sim_time=context.get_time())
             if not records[-1].in_hand and config.stop_on_loss:
                 return result(False, records[-1].reason, records, sim_time=context.get_time())
             if config.stop_on_drift and step.kind == "place" and not records[-1].success and i < len(plan.steps):

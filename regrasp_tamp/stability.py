@@ -268,7 +268,7 @@ class BulletOracle:
                 if b is not None:
                     self.pb.removeBody(b, physicsClientId=self.client)
 
-    def recovers(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, tilt_deg: float = 5.0,
+    def recovers(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, tilt_deg: float = 3.0,
                  tol_m: float = 0.01, tol_deg: float = 5.0) -> bool:
         """Whether the resting pose X_SO is a stable equilibrium, not a balanced one (a hammer standing
         on its handle, which a deterministic simulation may keep upright): released tilted by

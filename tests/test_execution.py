@@ -98,6 +98,19 @@ def test_spoon_dropped_when_the_hand_opens_during_transfer(teaser):
     assert not execution.steps[0].in_hand
 
 
+def test_a_failing_simulation_is_a_failed_execution_with_its_reason(teaser, monkeypatch):
+    import regrasp_tamp.execution as execution_module
+
+    def diverge(*args, **kwargs):
+        raise RuntimeError("SceneGraph encountered a non-finite value\non a pose input port")
+
+    monkeypatch.setattr(execution_module, "_run_step", diverge)
+    scene, plan = teaser
+    run = execute(plan, scene)
+    assert not run.success and run.steps == ()
+    assert run.reason.startswith("the simulation failed during step 1") and "non-finite" in run.reason
+
+
 def test_pick_lifts_the_spoon_by_friction_and_reaches_the_target_grasp(box_pick, tmp_path):
     from pydrake.geometry import Meshcat
 
