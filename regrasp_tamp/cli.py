@@ -213,7 +213,8 @@ def cmd_train(args) -> int:
 
     defaults = {"proposal": 8, "classifier": 32}
     config = TrainConfig(steps=args.steps, minutes=args.minutes, batch=args.batch or defaults[args.kind],
-                         seed=args.seed, threads=args.threads, checkpoint_every=args.checkpoint_every)
+                         seed=args.seed, threads=args.threads, checkpoint_every=args.checkpoint_every,
+                         learning_rate=args.learning_rate, mined_fraction=args.mined_fraction, init=args.init)
     out = args.out or f"models/{args.kind}.pt"
     model_config = None
     if args.losses != "all":
@@ -224,6 +225,15 @@ def cmd_train(args) -> int:
     info = train(args.kind, args.data, out, config, model_config=model_config, test_data=args.test_data)
     print(f"trained {args.kind}: {info['steps']} steps in {info['wall_time_s'] / 60:.1f} min -> {out}; "
           f"held-out {info['metrics']}")
+    return 0
+
+
+def cmd_mine(args) -> int:
+    from regrasp_tamp.hard_examples import MiningConfig, mine_dataset
+
+    totals = mine_dataset(args.data, args.out, models_dir=args.models, workers=args.workers, limit=args.limit,
+                          config=MiningConfig(rounds=args.rounds, seed=args.seed))
+    print(f"mined {totals['mined']} poses on {totals['pairs']} pairs ({totals['mined_stable']} stable) -> {args.out}")
     return 0
 
 
@@ -458,7 +468,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--losses", choices=("stable", "stable+contact", "stable+contact+offset", "all"), default="all",
                    help="classifier loss terms (the paper's Table A1 ablation; default all, with the variance term)")
+    p.add_argument("--learning-rate", type=float, default=1e-3)
+    p.add_argument("--init", metavar="WEIGHTS.pt", help="start from these weights (fine-tuning)")
+    p.add_argument("--mined-fraction", type=float, default=0.0,
+                   help="classifier: share of each batch drawn from mined hard poses (data from `regrasp mine`)")
     p.set_defaults(func=cmd_train)
+
+    p = sub.add_parser("mine", help="label the sampler's own kept proposals on a dataset (hard examples)")
+    p.add_argument("--data", required=True, metavar="DIR", help="source dataset (regrasp datagen --split train)")
+    p.add_argument("--out", required=True, metavar="DIR", help="new dataset folder: source poses + mined ones")
+    p.add_argument("--models", metavar="DIR", help="sampler weights (default models/)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--limit", type=int, help="first N pairs only (quick checks)")
+    p.add_argument("--rounds", type=int, default=2, help="sampler calls per pair (default 2)")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=cmd_mine)
 
     p = sub.add_parser("solve", help="plan a regrasp for a scene")
     p.add_argument("scene", help="scene YAML")

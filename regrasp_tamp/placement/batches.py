@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from regrasp_tamp.placement.data import GROUND, PlacementDataset
+from regrasp_tamp.placement.data import GROUND, SOURCES, PlacementDataset
 from regrasp_tamp.placement.geometry import cloud_centre, resample, translation, yaw_matrix
 
 
@@ -104,20 +104,29 @@ class BatchMaker:
         as_tensor = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))
         return as_tensor(objs), as_tensor(sups), as_tensor(truths), as_tensor(pts)
 
+    def draw(self, want_stable: bool, from_mined: bool):
+        """A random (pair, pose index) with the wanted label, among the mined poses only if asked
+        (any pose of the label when 20 pairs drawn have no mined one of it)."""
+        mined = SOURCES.index("mined")
+        for _ in range(20):
+            pair = self.dataset.pair(self.rng.choice(self.pairs))
+            wanted = pair.stable == want_stable
+            candidates = np.flatnonzero(wanted & (pair.source == mined) if from_mined else wanted)
+            if len(candidates):
+                break
+        else:
+            candidates = np.flatnonzero(wanted)
+        return pair, int(candidates[self.rng.integers(len(candidates))])
+
     def classifier_batch(self, batch: int, num_object_points: int, num_support_points: int,
-                         touch_m: float = 0.005, max_contacts: int = 200):
-        """Inputs of the joint classifier and its targets for a batch half stable, half not."""
+                         touch_m: float = 0.005, max_contacts: int = 200, mined_fraction: float = 0.0):
+        """Inputs of the joint classifier and its targets for a batch half stable, half not; about
+        `mined_fraction` of the samples are drawn from the mined poses (source "mined") alone."""
         from regrasp_tamp.placement.networks import classifier_input
 
         objs, sups, poses, stable, targets = [], [], [], [], []
         for b in range(batch):
-            want_stable = b % 2 == 0
-            for _ in range(20):
-                pair = self.dataset.pair(self.rng.choice(self.pairs))
-                candidates = np.flatnonzero(pair.stable == want_stable)
-                if len(candidates):
-                    break
-            i = int(candidates[self.rng.integers(len(candidates))])
+            pair, i = self.draw(b % 2 == 0, mined_fraction > 0 and self.rng.random() < mined_fraction)
             f = self.frames(pair.object_name, pair.support_name, num_object_points, num_support_points)
             objs.append(f.object_xyz)
             sups.append(f.support_xyz)
