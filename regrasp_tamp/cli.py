@@ -232,7 +232,7 @@ def cmd_mine(args) -> int:
     from regrasp_tamp.hard_examples import MiningConfig, mine_dataset
 
     totals = mine_dataset(args.data, args.out, models_dir=args.models, workers=args.workers, limit=args.limit,
-                          config=MiningConfig(rounds=args.rounds, seed=args.seed))
+                          config=MiningConfig(rounds=args.rounds, input_turns=args.input_turns, seed=args.seed))
     print(f"mined {totals['mined']} poses on {totals['pairs']} pairs ({totals['mined_stable']} stable) -> {args.out}")
     return 0
 
@@ -321,7 +321,7 @@ def cmd_bench(args) -> int:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
     planner = _planner_config(args, drake_check_plans=args.drake_check)
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
-                                   closed_loop=args.closed_loop, planner=planner)
+                                   closed_loop=args.closed_loop, planner=planner, models_dir=args.models)
     if args.json:
         _print_json(result, args.json)
     for method, s in result["summary"].items():
@@ -481,6 +481,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--limit", type=int, help="first N pairs only (quick checks)")
     p.add_argument("--rounds", type=int, default=2, help="sampler calls per pair (default 2)")
+    p.add_argument("--input-turns", type=int, default=1, help="turns of the object shown to the sampler (planner: 6)")
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_mine)
 
@@ -513,6 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--closed-loop", action="store_true",
                    help="also execute closed loop: re-plan from the real state after a placement drifts")
     p.add_argument("--planner", action="append", metavar="KEY=VALUE", help=PLANNER_HELP)
+    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
     p.set_defaults(func=cmd_bench)

@@ -38,6 +38,7 @@ class MiningConfig:
     kept_per_round: int = 12  # labelled poses per call, drawn from those scoring above `threshold`
     threshold: float = 0.8  # the planner's and the evaluation's threshold
     point_noise_m: float = 0.002
+    input_turns: int = 1  # the sampler's input turns (the planner shows the object in 6)
     seed: int = 0
 
 
@@ -80,13 +81,14 @@ def merged(a: PairData, b: PairData) -> PairData:
 _worker: dict = {}
 
 
-def _init_worker(models_dir: str | None, data: str) -> None:
+def _init_worker(models_dir: str | None, data: str, input_turns: int) -> None:
     import torch
 
     from regrasp_tamp.placement.sampler import PlacementSampler
 
     torch.set_num_threads(1)
-    _worker["sampler"] = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
+    sampler = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
+    _worker["sampler"] = sampler.with_input_turns(input_turns)
     _worker["dataset"] = PlacementDataset(data)
 
 
@@ -109,7 +111,7 @@ def mine_dataset(data: str | Path, out: str | Path, *, models_dir: str | None = 
     todo = [k for k in keys if not (out / "mined" / f"{k}.npz").exists()]
     bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="mine", unit="pair")
     with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
-                             initargs=(models_dir, str(data))) as pool:
+                             initargs=(models_dir, str(data), config.input_turns)) as pool:
         futures = [pool.submit(_job, k, config, out / "mined" / f"{k}.npz") for k in todo]
         for future in as_completed(futures):
             key, n, n_stable = future.result()

@@ -2,20 +2,21 @@
 
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
 from regrasp_tamp.placement.cem import CEMConfig
-from regrasp_tamp.placement.sampler import PlacementSampler, PlacementSamples
+from regrasp_tamp.placement.sampler import MODELS_DIR, PlacementSampler, PlacementSamples
 
 SAMPLERS = ("learned", "random", "heuristic")
 PLANNER_INPUT_TURNS = 6  # the planner needs placements in new orientations (see sampler.INPUT_TURNS)
 PLANNER_CEM = CEMConfig(refine_top_k=8)  # the planner queries often: refine the 8 best proposals only
 
 
-def make_sampler(name: str):
-    """A placement sampler for the planner by name: the learned one (shipped weights, shown the
-    object in all `INPUT_TURNS`, CEM on the 8 best proposals) or a baseline."""
+def make_sampler(name: str, models_dir: str | None = None):
+    """A placement sampler for the planner by name: the learned one (the weights in `models_dir`,
+    default the shipped ones; shown the object in all `INPUT_TURNS`, CEM on the 8 best proposals) or
+    a baseline."""
     if name not in SAMPLERS:
         raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
     if name == "learned":
-        return PlacementSampler.load(cem=PLANNER_CEM).with_input_turns(PLANNER_INPUT_TURNS)
+        return PlacementSampler.load(models_dir or MODELS_DIR, cem=PLANNER_CEM).with_input_turns(PLANNER_INPUT_TURNS)
     return {"random": RandomSampler, "heuristic": HeuristicSampler}[name]()
 
 
