@@ -63,7 +63,7 @@ def test_batches_draw_mined_poses_when_asked(mined):
             pair, i = maker.draw(want_stable, from_mined=True)
             assert pair.source[i] == MINED and pair.stable[i] == want_stable
     drawn = [maker.draw(True, from_mined=False) for _ in range(60)]
-    assert any(p.source[i] != MINED for p, i in drawn)
+    assert all(p.source[i] != MINED and p.stable[i] for p, i in drawn)
 
 
 def test_fine_tuning_starts_from_the_given_weights(mined, tmp_path):

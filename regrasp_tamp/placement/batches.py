@@ -105,13 +105,13 @@ class BatchMaker:
         return as_tensor(objs), as_tensor(sups), as_tensor(truths), as_tensor(pts)
 
     def draw(self, want_stable: bool, from_mined: bool):
-        """A random (pair, pose index) with the wanted label, among the mined poses only if asked
-        (any pose of the label when 20 pairs drawn have no mined one of it)."""
+        """A random (pair, pose index) with the wanted label, among the mined poses or among the
+        others (any pose of the label when 20 pairs drawn have none of it)."""
         mined = SOURCES.index("mined")
         for _ in range(20):
             pair = self.dataset.pair(self.rng.choice(self.pairs))
             wanted = pair.stable == want_stable
-            candidates = np.flatnonzero(wanted & (pair.source == mined) if from_mined else wanted)
+            candidates = np.flatnonzero(wanted & ((pair.source == mined) == from_mined))
             if len(candidates):
                 break
         else:
@@ -121,7 +121,7 @@ class BatchMaker:
     def classifier_batch(self, batch: int, num_object_points: int, num_support_points: int,
                          touch_m: float = 0.005, max_contacts: int = 200, mined_fraction: float = 0.0):
         """Inputs of the joint classifier and its targets for a batch half stable, half not; about
-        `mined_fraction` of the samples are drawn from the mined poses (source "mined") alone."""
+        `mined_fraction` of the samples are mined poses (source "mined"), the rest the others."""
         from regrasp_tamp.placement.networks import classifier_input
 
         objs, sups, poses, stable, targets = [], [], [], [], []

@@ -103,9 +103,10 @@ def _step(kind: str, model, batches: BatchMaker, tc: TrainConfig) -> dict[str, f
 
 
 @torch.no_grad()
-def evaluate(kind: str, model, dataset: PlacementDataset, batches: int = 20, batch: int = 16, seed: int = 1) -> dict:
+def evaluate(kind: str, model, dataset: PlacementDataset, batches: int = 20, batch: int = 16, seed: int = 1,
+             mined_fraction: float = 0.0) -> dict:
     """Held-out metrics: generator matching loss (and its square root, an RMS point distance in m);
-    classifier balanced accuracy at 0.5."""
+    classifier balanced accuracy at 0.5 (on mined poses only with `mined_fraction` 1)."""
     model.eval()
     maker = BatchMaker(dataset, seed=seed, augmentation=Augmentation(point_noise_m=0.0))
     if kind == "proposal":
@@ -119,7 +120,8 @@ def evaluate(kind: str, model, dataset: PlacementDataset, batches: int = 20, bat
     c = model.config
     correct = {True: [], False: []}
     for _ in range(batches):
-        xyz, mask, stable, *_ = maker.classifier_batch(batch, c.num_object_points, c.num_support_points)
+        xyz, mask, stable, *_ = maker.classifier_batch(batch, c.num_object_points, c.num_support_points,
+                                                       mined_fraction=mined_fraction)
         predicted = model.score(xyz, mask) > 0.5
         for s, p in zip(stable.tolist(), predicted.tolist()):
             correct[s].append(s == p)
@@ -182,7 +184,13 @@ def train(kind: str, data: str | Path, out: str | Path, config: TrainConfig = Tr
             ckpt_path.with_suffix(".ckpt.tmp").replace(ckpt_path)
     bar.close()
     state["wall_s"] += time.time() - start
-    metrics = evaluate(kind, model, PlacementDataset(test_data)) if test_data else {}
+    metrics = {}
+    if test_data:
+        test = PlacementDataset(test_data)
+        metrics = evaluate(kind, model, test)
+        if kind == "classifier" and "mined_from" in test.manifest:  # a `regrasp mine` folder
+            mined = evaluate(kind, model, test, mined_fraction=1.0)
+            metrics.update({f"{k}_mined": v for k, v in mined.items()})
     info = {"kind": kind, "steps": state["step"], "wall_time_s": round(state["wall_s"], 1),
             "train_config": asdict(config), "train_data": str(data), "test_data": str(test_data),
             "train_pairs": len(batches.pairs), "train_samples_seen": state["step"] * config.batch,
