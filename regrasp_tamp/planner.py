@@ -85,7 +85,9 @@ class _Search:
         self.nodes: dict[int, Node] = {}
         self.edges: dict[int, Edge] = {}  # child id -> the edge that made it
         self.dead: set[int] = set()
-        self._picks: dict[tuple[int, str], list[GraspOperation]] = {}
+        self._pick_grasps: dict[tuple[int, str], list[Grasp]] = {}
+        self._picks: dict[tuple[int, str, int], GraspOperation | None] = {}
+        self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
         self._resting: dict[str, list[np.ndarray]] = {}
         self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
@@ -174,6 +176,8 @@ class _Search:
                 for placement in self.candidates(node, mover, sampled):
                     if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
                         break
+                    if not self.graspable_at(node, mover, placement.X_WO):
+                        continue
                     if self.config.certify_placements:
                         placement = self.certified(node, placement)
                         if placement is None:
@@ -306,39 +310,69 @@ class _Search:
         """Where `name` is at this node (the held object: in the hand at the start configuration)."""
         return self.placements.observed[name] if node.held == name else node.poses[name]
 
-    def picks(self, node: Node, mover: str) -> list[GraspOperation]:
-        """Valid grasping operations of `mover` where it rests at this node (computed once per node)."""
+    def pick_grasps(self, node: Node, mover: str) -> list[Grasp]:
+        """The mover's grasp candidates near its centre of mass whose cheap screen passes where it
+        rests at this node (computed once per node; the full checks wait for `pick`)."""
         key = (node.id, mover)
+        if key not in self._pick_grasps:
+            with self.timer.time("edges"):
+                self.set_world(node)
+                p_OScm = get_asset(self.assets[mover]).p_OScm
+                # Farther from the centre of mass, gravity's lever arm turns the object in the fingers.
+                near = [c.grasp for c in self.grasps.candidates(mover)
+                        if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+                X_WO = node.poses[mover]
+                self._pick_grasps[key] = [g for g in near[: self.config.grasps_per_edge]
+                                          if self.checker.screen_grasp(mover, g, X_WO) is None]
+        return self._pick_grasps[key]
+
+    def pick(self, node: Node, mover: str, k: int) -> GraspOperation | None:
+        """The full grasping operation of `pick_grasps(node, mover)[k]` if it is valid (cached)."""
+        key = (node.id, mover, k)
         if key not in self._picks:
             with self.timer.time("edges"):
                 self.set_world(node)
-                X_from, ops = node.poses[mover], []
-                p_OScm = get_asset(self.assets[mover]).p_OScm
-                # Farther from the centre of mass, gravity's lever arm turns the object in the fingers.
-                near = [c for c in self.grasps.candidates(mover)
-                        if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
-                for candidate in near[: self.config.grasps_per_edge]:
-                    if time.perf_counter() > self.deadline:
-                        break
-                    if self.checker.screen_grasp(mover, candidate.grasp, X_from) is not None:
-                        continue
-                    op = self.checker.check_grasp(mover, candidate.grasp, X_WO=X_from)
-                    if op.success:
-                        ops.append(op)
-            self._picks[key] = ops
+                op = self.checker.check_grasp(mover, self.pick_grasps(node, mover)[k], X_WO=node.poses[mover])
+            self._picks[key] = op if op.success else None
         return self._picks[key]
 
+    def graspable_at(self, node: Node, mover: str, X_WO: np.ndarray) -> bool:
+        """Necessary test for an edge to X_WO, before its physics check: the held grasp passes the
+        cheap `screen_grasp` there, or one of the mover's `pick_grasps` does and is a valid `pick`."""
+        if node.held == mover:
+            with self.timer.time("edges"):
+                self.set_world(node)
+                return self.checker.screen_grasp(mover, node.held_grasp, X_WO) is None
+        return any(True for _ in self.usable_picks(node, mover, X_WO))
+
+    def usable_picks(self, node: Node, mover: str, X_WO: np.ndarray) -> Iterator[GraspOperation]:
+        """The valid picks at this node whose grasp passes the screen at X_WO too, in order (the table
+        test first: it rejects most, at a fraction of the screen's cost)."""
+        for k, grasp in enumerate(self.pick_grasps(node, mover)):
+            if time.perf_counter() > self.deadline:
+                return
+            with self.timer.time("edges"):
+                if id(grasp) not in self._X_OG:
+                    self._X_OG[id(grasp)] = (grasp, X_OG_from_grasp(grasp))
+                if self.checker.gripper_in_table(X_WO @ self._X_OG[id(grasp)][1]):
+                    continue
+                self.set_world(node)
+                if self.checker.screen_grasp(mover, grasp, X_WO) is not None:
+                    continue
+            pick = self.pick(node, mover, k)
+            if pick is not None:
+                yield pick
+
     def make_edge(self, node: Node, mover: str, placement: Placement):
-        """A valid (pick, place) pair moving `mover` to `placement`, or None."""
+        """A valid (pick, place) pair moving `mover` to `placement`, or None. Picks are checked in
+        full only for grasps whose screen passes at the placement too."""
         if node.held == mover:
             with self.timer.time("edges"):
                 self.set_world(node)
                 place = self.checker.check_place(mover, node.held_grasp, placement.X_WO)
             return (None, place) if place.success else None
-        for pick in self.picks(node, mover):
+        for pick in self.usable_picks(node, mover, placement.X_WO):
             with self.timer.time("edges"):
-                if self.checker.screen_grasp(mover, pick.grasp, placement.X_WO) is not None:
-                    continue
                 self.set_world(node)
                 place = self.checker.check_place(mover, pick.grasp, placement.X_WO, q_ref=pick.q_lift)
             if place.success:

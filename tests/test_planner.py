@@ -154,3 +154,34 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
     assert main([*args, "--planner", "max_depth=deep"]) == 2
     err = capsys.readouterr().err
     assert "no_such_setting" in err and "max_depth must be of type int" in err
+
+
+def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
+    """At the start of a benchmark scene, the target's picks screened where it lies serve a small move
+    on the table; a pose out of the arm's reach has no pick, and nothing is checked in full for it."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement
+    from regrasp_tamp.planner import PlannerConfig, _observe, _Search
+    from regrasp_tamp.streams import StageTimer
+
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_15.yaml")
+    observed, clouds = _observe(scene, None)
+    search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
+                     observed)
+    root = search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+    target = scene.target_object
+    X_now = observed[target]
+    assert search.pick_grasps(root, target) and search.graspable_at(root, target, X_now)
+    checked = dict(search._picks)
+    ops = list(checked.values())  # full checks stop at the first valid pick
+    assert ops[-1] is not None and all(op is None for op in ops[:-1])
+    far = X_now.copy()
+    far[0, 3] += 3.0
+    assert not search.graspable_at(root, target, far)
+    assert search.make_edge(root, target, Placement(target, TABLE, far, 1.0)) is None
+    assert search._picks == checked  # no full grasp check was spent on it
+    moved = X_now.copy()
+    moved[1, 3] += 0.05
+    pick, place = search.make_edge(root, target, Placement(target, TABLE, moved, 1.0))
+    assert pick.success and place.success
+    assert any(grasps_match(pick.grasp, g) for g in search.pick_grasps(root, target))
