@@ -98,7 +98,7 @@ def cmd_demo(args) -> int:
     """
     from regrasp_tamp.perception import observe_objects
     from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.planner import solve_regrasp
+    from regrasp_tamp.planner import PlannerConfig, solve_regrasp
     from regrasp_tamp.playback import record_plan
     from regrasp_tamp.scene import Scene
     from regrasp_tamp.station import build_station
@@ -116,12 +116,13 @@ def cmd_demo(args) -> int:
     show_point_clouds(meshcat, clouds)
     sampler = make_sampler(args.sampler)
     target_cloud = clouds[scene.target_object]
+    threshold = PlannerConfig().threshold
     for support, cloud in clouds.items():
         if support != scene.target_object and len(cloud) >= 64 and len(target_cloud) >= 32:
             out = sampler.sample(target_cloud, cloud, num_samples=32, threshold=0.0, seed=args.seed)
             show_candidate_placements(meshcat, f"candidates/{support}", target_cloud, out.all_poses, out.all_scores)
             print(f"      candidate placements of {scene.target_object} on {support}: best score "
-                  f"{out.all_scores.max():.2f}, {int((out.all_scores > 0.8).sum())} of 32 above 0.8 "
+                  f"{out.all_scores.max():.2f}, {int((out.all_scores > threshold).sum())} of 32 above {threshold} "
                   "(MeshCat: candidates/, red 0 to green 1)")
     samplers = [args.sampler] + (["heuristic"] if args.sampler != "heuristic" else [])
     for name in samplers:

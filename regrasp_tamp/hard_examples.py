@@ -5,10 +5,11 @@
 The classifier is accurate on the dataset's poses (drops, perturbations, sunk and lifted copies),
 yet about half the poses it keeps after CEM are unstable: CEM and the threshold select exactly the
 poses where it is wrong. This stage runs the learned sampler on every training pair (the object as
-the batch maker shows it: a partial view in a resting orientation, yawed), labels the proposals it
-scores highest with the PyBullet oracle, and writes a dataset folder in the usual format whose
-shards are the original poses plus these (source "mined"). `regrasp train classifier --data OUT
---mined-fraction F --init models/classifier.pt` then fine-tunes on both.
+the batch maker shows it: a partial view in a resting orientation, yawed), labels a random dozen
+of the proposals it keeps (score above 0.8) per call with the PyBullet oracle, and writes a
+dataset folder in the usual format whose shards are the original poses plus these (source
+"mined"). `regrasp train classifier --data OUT --mined-fraction F --init models/classifier_base.pt`
+then fine-tunes on both (docs/placement.md).
 Resumable: a pair whose mined shard exists is skipped.
 """
 

@@ -43,7 +43,7 @@ class PlannerConfig:
     search: str = "best_first"  # or "dfs"
     max_depth: int = 3  # pick-and-place edges before the final pick
     num_samples: int = 32  # placement proposals per (object, support) query
-    threshold: float = 0.8
+    threshold: float = 0.65  # the fine-tuned classifier scores the teaser's leaning spoon 0.65-0.8
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
     max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
