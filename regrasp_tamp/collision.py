@@ -247,7 +247,10 @@ class CollisionWorld:
         on the gripper): the robot is then checked without it. An object that leaves the hand stays
         parked until `set_arrangement` gives it its new pose; the fingers stay where they are.
         """
-        if self._attached:
+        # Re-attaching the same grasp is a no-op for the checker (its shapes are rebuilt on every change).
+        same = (self._attached and attached and held is not None and self._held is not None
+                and held.name == self._held.name and held.grasp is self._held.grasp)
+        if self._attached and not same:
             self.checker.RemoveAllAddedCollisionShapes()
         self._held, self._attached = held, held is not None and attached
         if held is None:
@@ -257,7 +260,7 @@ class CollisionWorld:
         self._write_object_pose(held.name, self._parked())
         self._parked_names.add(held.name)
         self.set_gripper_opening(held.grasp.width)
-        if attached:
+        if attached and not same:
             X_BO = RigidTransform(self.X_BG @ np.linalg.inv(X_OG_from_grasp(held.grasp)))
             asset = self._object_assets[held.name]
             shapes = [BodyShapeDescription(_convex_shape(h, f"{asset}_{i}"), X_BO, self.plant.GetModelInstanceName(

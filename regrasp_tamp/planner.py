@@ -102,8 +102,10 @@ class _Search:
         self.nodes[node.id] = node
         return node
 
-    def set_world(self, node: Node) -> None:
-        self.world.set_held(HeldObject(node.held, node.held_grasp) if node.held else None)
+    def set_world(self, node: Node, hand_empty: bool = False) -> None:
+        """The collision world at `node`; `hand_empty` for grasp screens (they empty the hand, and
+        attaching an object's shapes to the gripper rebuilds the checker)."""
+        self.world.set_held(HeldObject(node.held, node.held_grasp) if node.held and not hand_empty else None)
         self.world.set_arrangement(node.poses)
 
     def is_alive(self, node: Node) -> bool:
@@ -254,7 +256,7 @@ class _Search:
         if not grasps or not out:
             return out
         with self.timer.time("edges"):
-            self.set_world(node)
+            self.set_world(node, hand_empty=True)
             fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
         order = sorted(range(len(out)), key=lambda k: (*fails[k], -out[k].score))
         return [out[k] for k in order]
@@ -341,7 +343,7 @@ class _Search:
         cheap `screen_grasp` there, or one of the mover's `pick_grasps` does and is a valid `pick`."""
         if node.held == mover:
             with self.timer.time("edges"):
-                self.set_world(node)
+                self.set_world(node, hand_empty=True)
                 return self.checker.screen_grasp(mover, node.held_grasp, X_WO) is None
         return any(True for _ in self.usable_picks(node, mover, X_WO))
 
