@@ -21,7 +21,6 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
@@ -29,11 +28,11 @@ from regrasp_tamp.contact import settle
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
-from regrasp_tamp.placement.geometry import yaw_matrix
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
+from regrasp_tamp.turnover import TurnGraph, approach_down, yaw_turns
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
 
@@ -55,8 +54,10 @@ class PlannerConfig:
     recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
-    resting_views: int = 2  # resting orientations of a hull tried as sampler views (see `views`)
-    min_approach_down: float = 0.3  # ... when the constraining grasp's approach has z_W below minus this
+    turn_faces: int = 8  # resting faces of an object's hull in its `TurnGraph`
+    turn_views: int = 2  # faces on the way to the goal shown to the sampler (see `views`)
+    min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
+    sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
     motion_time_limit_s: float = 5.0
 
 
@@ -88,12 +89,13 @@ class _Search:
         self._pick_grasps: dict[tuple[int, str], list[Grasp]] = {}
         self._picks: dict[tuple[int, str, int], GraspOperation | None] = {}
         self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
-        self._resting: dict[str, list[np.ndarray]] = {}
+        self._turn_graphs: dict[str, TurnGraph] = {}
         self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
+        self._target_X_OG = X_OG_from_grasp(scene.target_grasp)
 
     # ---- nodes ------------------------------------------------------------------------------
 
@@ -204,35 +206,40 @@ class _Search:
         grasps = [node.held_grasp] if node.held == mover else []
         return grasps + ([self.scene.target_grasp] if mover == self.target else [])
 
-    def views(self, node: Node, mover: str) -> list[np.ndarray]:
-        """Poses X_WO in which the mover's cloud is shown to the placement sampler. Where it is; and,
-        for each grasp that constrains its placement, turned so that grasp approaches straight down,
-        and turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
-        from above. (Samplers mostly keep the orientation they are shown; a grasp on a table-top
-        object must come from above.)"""
-        X_now = self.world_pose(node, mover)
-        views = [X_now]
-        for grasp in self.constraining_grasps(node, mover):
-            X_OG = X_OG_from_grasp(grasp)
-            views.append(approach_down(X_now, X_OG))
-            for R_WO in self.resting_orientations(mover):
-                if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
-                    X = X_now.copy()
-                    X[:3, :3] = R_WO
-                    views.append(X)
-        return views
-
-    def resting_orientations(self, name: str) -> list[np.ndarray]:
-        """R_WO of the most probable resting orientations of the hull of `name`'s cloud on a plane."""
-        if name not in self._resting:
-            import trimesh
-
+    def turn_graph(self, name: str) -> TurnGraph:
+        """`name`'s resting faces linked by its grasps near the centre of mass; for the target, the
+        target grasp is the goal."""
+        if name not in self._turn_graphs:
             X_WO = self.placements.observed[name]
             points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
-            transforms, probabilities = trimesh.poses.compute_stable_poses(trimesh.convex.convex_hull(points_O))
-            order = np.argsort(-np.asarray(probabilities))[: self.config.resting_views]
-            self._resting[name] = [np.asarray(transforms[k])[:3, :3] for k in order]
-        return self._resting[name]
+            approaches_O = np.array([self.X_OG(g)[:3, 2] for g in self.near_com_grasps(name)]).reshape(-1, 3)
+            goal = self._target_X_OG[:3, 2] if name == self.target else None
+            self._turn_graphs[name] = TurnGraph(points_O, approaches_O, goal, self.config.turn_faces,
+                                                min_down=self.config.min_approach_down)
+        return self._turn_graphs[name]
+
+    def placements_needed(self, node: Node) -> float:
+        """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
+        at most `max_depth`."""
+        needed = self.turn_graph(self.target).placements_needed(self.world_pose(node, self.target)[:3, :3])
+        return min(needed, float(self.config.max_depth))
+
+    def views(self, node: Node, mover: str) -> list[np.ndarray]:
+        """Poses X_WO in which the mover's cloud is shown to the placement sampler (samplers mostly
+        keep the orientation they are shown). Where it is; turned so that each grasp constraining
+        its placement approaches straight down; and turned onto the resting faces one placement
+        reaches that are closest to a goal face (`TurnGraph.next_faces`: with the held grasp for
+        the object in the hand; a turn-over may take more than one placement)."""
+        X_now = self.world_pose(node, mover)
+        grasps = self.constraining_grasps(node, mover)
+        views = [X_now] + [approach_down(X_now, X_OG_from_grasp(g)) for g in grasps]
+        if grasps:
+            held = X_OG_from_grasp(node.held_grasp)[:3, 2] if node.held == mover else None
+            for R_WO in self.turn_graph(mover).next_faces(X_now[:3, :3], held, self.config.turn_views):
+                X = X_now.copy()
+                X[:3, :3] = R_WO
+                views.append(X)
+        return views
 
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
@@ -248,7 +255,7 @@ class _Search:
                 X0 = placement.X_WO
                 others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
-                for X in _turned(X0, asset, self.config.table_yaws if on_table else 1):
+                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1):
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
@@ -319,14 +326,31 @@ class _Search:
         if key not in self._pick_grasps:
             with self.timer.time("edges"):
                 self.set_world(node)
-                p_OScm = get_asset(self.assets[mover]).p_OScm
-                # Farther from the centre of mass, gravity's lever arm turns the object in the fingers.
-                near = [c.grasp for c in self.grasps.candidates(mover)
-                        if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
                 X_WO = node.poses[mover]
-                self._pick_grasps[key] = [g for g in near[: self.config.grasps_per_edge]
-                                          if self.checker.screen_grasp(mover, g, X_WO) is None]
+                grasps = self.near_com_grasps(mover)
+                approaches_O = np.array([self.X_OG(g)[:3, 2] for g in grasps]).reshape(-1, 3)
+                down = approaches_O @ (X_WO[:3, :3].T @ [0.0, 0.0, 1.0]) < -self.config.min_approach_down
+                # Those pointing down first; of the target's, those that can turn it closest to a goal face.
+                progress = (self.turn_graph(mover).progress(approaches_O) if mover == self.target
+                            else np.zeros(len(grasps)))
+                order = sorted(range(len(grasps)), key=lambda k: (not down[k], progress[k]))
+                order = order[: self.config.grasps_per_edge]
+                self._pick_grasps[key] = [grasps[k] for k in order
+                                          if self.checker.screen_grasp(mover, grasps[k], X_WO) is None]
         return self._pick_grasps[key]
+
+    def near_com_grasps(self, name: str) -> list[Grasp]:
+        """`name`'s grasp candidates near its centre of mass, best first (farther out, gravity's lever
+        arm turns the object in the fingers)."""
+        p_OScm = get_asset(self.assets[name]).p_OScm
+        return [c.grasp for c in self.grasps.candidates(name)
+                if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+
+    def X_OG(self, grasp: Grasp) -> np.ndarray:
+        """X_OG of a grasp (cached; the grasp keeps its id)."""
+        if id(grasp) not in self._X_OG:
+            self._X_OG[id(grasp)] = (grasp, X_OG_from_grasp(grasp))
+        return self._X_OG[id(grasp)][1]
 
     def pick(self, node: Node, mover: str, k: int) -> GraspOperation | None:
         """The full grasping operation of `pick_grasps(node, mover)[k]` if it is valid (cached)."""
@@ -354,9 +378,7 @@ class _Search:
             if time.perf_counter() > self.deadline:
                 return
             with self.timer.time("edges"):
-                if id(grasp) not in self._X_OG:
-                    self._X_OG[id(grasp)] = (grasp, X_OG_from_grasp(grasp))
-                if self.checker.gripper_in_table(X_WO @ self._X_OG[id(grasp)][1]):
+                if self.checker.gripper_in_table(X_WO @ self.X_OG(grasp)):
                     continue
                 self.set_world(node)
                 if self.checker.screen_grasp(mover, grasp, X_WO) is not None:
@@ -442,32 +464,6 @@ def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
 
 
-def _turned(X_WO: np.ndarray, asset: str, num: int) -> list[np.ndarray]:
-    """X_WO and its turns by 2 pi k / num about the vertical line through the object's centre of mass."""
-    p_WScm = X_WO[:3, :3] @ get_asset(asset).p_OScm + X_WO[:3, 3]
-    out = []
-    for k in range(num):
-        Y = yaw_matrix(2.0 * np.pi * k / num)
-        Y[:3, 3] = p_WScm - Y[:3, :3] @ p_WScm
-        out.append(Y @ X_WO)
-    return out
-
-
-def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
-    """X_WO turned about its origin by the smallest rotation that points G's approach axis z_G along -z_W."""
-    a = X_WO[:3, :3] @ X_OG[:3, 2]
-    down = np.array([0.0, 0.0, -1.0])
-    axis = np.cross(a, down)
-    s, c = np.linalg.norm(axis), float(np.dot(a, down))
-    if s < 1e-9:
-        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        R = Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
-    out = X_WO.copy()
-    out[:3, :3] = R @ X_WO[:3, :3]
-    return out
-
-
 def _check_target(scene: Scene) -> str | None:
     """Why the target grasp can never be achieved by this gripper, or None."""
     from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
@@ -530,11 +526,17 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     counter = itertools.count()
     frontier: list = []
 
+    yielded: dict[tuple[int, bool], int] = {}
+
     def push(node: Node, target_only: bool) -> None:
-        key = node.depth + (0.0 if target_only else 0.5)
+        """Best-first key: steps so far + estimated placements still needed + the sibling penalty (moving
+        another object first counts half a step more); ties go to the newest node."""
         if config.search == "dfs":
             key = -node.depth - (0.5 if target_only else 0.0)
-        heapq.heappush(frontier, (key, next(counter), node.id, target_only))
+        else:
+            key = (node.depth + (0.0 if target_only else 0.5) + search.placements_needed(node)
+                   + config.sibling_penalty * yielded.get((node.id, target_only), 0))
+        heapq.heappush(frontier, (key, -next(counter), node.id, target_only))
 
     generators: dict[tuple[int, bool], Iterator[Node]] = {}
 
@@ -559,6 +561,7 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         child = next(generators[(node_id, target_only)], None)
         if child is None:
             continue
+        yielded[(node_id, target_only)] = yielded.get((node_id, target_only), 0) + 1
         push(node, target_only)
         search.expanded += 1
         goal_op = search.goal_operation(child)
