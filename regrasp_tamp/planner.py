@@ -32,7 +32,7 @@ from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
-from regrasp_tamp.turnover import TurnGraph, approach_down, yaw_turns
+from regrasp_tamp.turnover import TurnGraph, approach_down, resting_faces, yaw_turns
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
 
@@ -56,6 +56,7 @@ class PlannerConfig:
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
     turn_faces: int = 8  # resting faces of an object's hull in its `TurnGraph`
     turn_views: int = 2  # faces on the way to the goal shown to the sampler (see `views`)
+    turn_grasps: int = 16  # the target's picks: beyond the best `grasps_per_edge`, this many that turn it
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
     motion_time_limit_s: float = 5.0
@@ -90,6 +91,8 @@ class _Search:
         self._picks: dict[tuple[int, str, int], GraspOperation | None] = {}
         self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
         self._turn_graphs: dict[str, TurnGraph] = {}
+        self._faces: dict[str, list[np.ndarray]] = {}
+        self._reachable: dict[tuple[int, str], np.ndarray] = {}
         self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
@@ -206,38 +209,68 @@ class _Search:
         grasps = [node.held_grasp] if node.held == mover else []
         return grasps + ([self.scene.target_grasp] if mover == self.target else [])
 
+    def from_above(self, X_WO: np.ndarray, X_OGs: list[np.ndarray]) -> np.ndarray:
+        """Per grasp X_OG, whether it can take the object at X_WO from above: its approach z_G has
+        z_W below -`min_approach_down` and the open gripper is clear of the table (no IK)."""
+        out = np.zeros(len(X_OGs), bool)
+        for k, X_OG in enumerate(X_OGs):
+            X_WG = X_WO @ X_OG
+            out[k] = X_WG[2, 2] < -self.config.min_approach_down and not self.checker.gripper_in_table(X_WG)
+        return out
+
     def turn_graph(self, name: str) -> TurnGraph:
-        """`name`'s resting faces linked by its grasps near the centre of mass; for the target, the
-        target grasp is the goal."""
+        """`name`'s resting faces on the table (`resting_faces` of its cloud's hull, kept as X_WO in
+        `self._faces`) linked by its grasps near the centre of mass; the target grasp is the
+        target's goal."""
         if name not in self._turn_graphs:
             X_WO = self.placements.observed[name]
             points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
-            approaches_O = np.array([self.X_OG(g)[:3, 2] for g in self.near_com_grasps(name)]).reshape(-1, 3)
-            goal = self._target_X_OG[:3, 2] if name == self.target else None
-            self._turn_graphs[name] = TurnGraph(points_O, approaches_O, goal, self.config.turn_faces,
-                                                min_down=self.config.min_approach_down)
+            X_WP = np.eye(4)
+            X_WP[:3, 3] = [X_WO[0, 3], X_WO[1, 3], float(self.scene.X_WT[2, 3])]  # the test ignores xy
+            faces = [X_WP @ X_PO for X_PO in resting_faces(points_O, self.config.turn_faces)]
+            X_OGs = [self.X_OG(g) for g in self.near_com_grasps(name)]
+            grasp_ok = np.array([self.from_above(X, X_OGs) for X in faces], bool).reshape(len(faces), len(X_OGs))
+            goal_ok = np.array([name != self.target or self.from_above(X, [self._target_X_OG])[0] for X in faces])
+            self._faces[name] = faces
+            self._turn_graphs[name] = TurnGraph(grasp_ok, goal_ok)
         return self._turn_graphs[name]
+
+    def reachable_faces(self, node: Node, mover: str) -> np.ndarray:
+        """The mover's resting faces one placement can bring it to from this node (bool per face):
+        with the held grasp if it is in the hand, else with a grasp usable from above where it is."""
+        key = (node.id, mover)
+        if key not in self._reachable:
+            graph = self.turn_graph(mover)
+            if node.held == mover:
+                X_OG = self.X_OG(node.held_grasp)
+                self._reachable[key] = np.array([self.from_above(X, [X_OG])[0] for X in self._faces[mover]], bool)
+            else:
+                X_OGs = [self.X_OG(g) for g in self.near_com_grasps(mover)]
+                self._reachable[key] = graph.reachable(self.from_above(node.poses[mover], X_OGs))
+        return self._reachable[key]
 
     def placements_needed(self, node: Node) -> float:
         """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
         at most `max_depth`."""
-        needed = self.turn_graph(self.target).placements_needed(self.world_pose(node, self.target)[:3, :3])
-        return min(needed, float(self.config.max_depth))
+        graph = self.turn_graph(self.target)
+        goal_now = node.held != self.target and bool(self.from_above(node.poses[self.target], [self._target_X_OG])[0])
+        return min(graph.placements_needed(goal_now, self.reachable_faces(node, self.target)),
+                   float(self.config.max_depth))
 
     def views(self, node: Node, mover: str) -> list[np.ndarray]:
         """Poses X_WO in which the mover's cloud is shown to the placement sampler (samplers mostly
         keep the orientation they are shown). Where it is; turned so that each grasp constraining
         its placement approaches straight down; and turned onto the resting faces one placement
-        reaches that are closest to a goal face (`TurnGraph.next_faces`: with the held grasp for
-        the object in the hand; a turn-over may take more than one placement)."""
+        reaches that are closest to a goal face (`TurnGraph.next_faces`; a turn-over may take more
+        than one placement)."""
         X_now = self.world_pose(node, mover)
         grasps = self.constraining_grasps(node, mover)
         views = [X_now] + [approach_down(X_now, X_OG_from_grasp(g)) for g in grasps]
         if grasps:
-            held = X_OG_from_grasp(node.held_grasp)[:3, 2] if node.held == mover else None
-            for R_WO in self.turn_graph(mover).next_faces(X_now[:3, :3], held, self.config.turn_views):
+            graph = self.turn_graph(mover)
+            for k in graph.next_faces(self.reachable_faces(node, mover), self.config.turn_views):
                 X = X_now.copy()
-                X[:3, :3] = R_WO
+                X[:3, :3] = self._faces[mover][k][:3, :3]
                 views.append(X)
         return views
 
@@ -328,13 +361,12 @@ class _Search:
                 self.set_world(node)
                 X_WO = node.poses[mover]
                 grasps = self.near_com_grasps(mover)
-                approaches_O = np.array([self.X_OG(g)[:3, 2] for g in grasps]).reshape(-1, 3)
-                down = approaches_O @ (X_WO[:3, :3].T @ [0.0, 0.0, 1.0]) < -self.config.min_approach_down
-                # Those pointing down first; of the target's, those that can turn it closest to a goal face.
-                progress = (self.turn_graph(mover).progress(approaches_O) if mover == self.target
-                            else np.zeros(len(grasps)))
-                order = sorted(range(len(grasps)), key=lambda k: (not down[k], progress[k]))
-                order = order[: self.config.grasps_per_edge]
+                order = list(range(min(len(grasps), self.config.grasps_per_edge)))
+                if mover == self.target:  # and the target's grasps that can turn it closest to a goal face
+                    progress = self.turn_graph(mover).progress
+                    usable = self.from_above(X_WO, [self.X_OG(g) for g in grasps])
+                    turning = [k for k in np.flatnonzero(usable & np.isfinite(progress)) if k >= len(order)]
+                    order += sorted(turning, key=lambda k: progress[k])[: self.config.turn_grasps]
                 self._pick_grasps[key] = [grasps[k] for k in order
                                           if self.checker.screen_grasp(mover, grasps[k], X_WO) is None]
         return self._pick_grasps[key]

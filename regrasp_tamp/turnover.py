@@ -18,35 +18,35 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.placement.geometry import yaw_matrix
 
-Z_W = np.array([0.0, 0.0, 1.0])
+
+def resting_faces(points_O: np.ndarray, max_faces: int = 8, min_probability: float = 0.01) -> list[np.ndarray]:
+    """X_PO of the most probable resting poses of the hull of `points_O` on a plane P (z_P up;
+    trimesh `compute_stable_poses`), most probable first."""
+    import trimesh
+
+    transforms, probabilities = trimesh.poses.compute_stable_poses(trimesh.convex.convex_hull(points_O))
+    order = [k for k in np.argsort(-np.asarray(probabilities)) if probabilities[k] >= min_probability]
+    return [np.asarray(transforms[k]) for k in order[:max_faces]]
 
 
 class TurnGraph:
-    """An object's resting faces (R_WO of its hull's most probable resting poses on a plane,
-    trimesh) linked by its grasps (approach axes z_G in O). A grasp "points down" in an
-    orientation when its approach has z_W below -`min_down`."""
+    """An object's resting faces linked by its grasps. `grasp_ok[f, g]`: grasp g can pick or
+    place the object resting on face f (from above, the hand clear of the support);
+    `goal_ok[f]`: the goal grasp can, on face f. Two faces are linked when one grasp can on both."""
 
-    def __init__(self, points_O: np.ndarray, approaches_O: np.ndarray, goal_approach_O: np.ndarray | None = None,
-                 max_faces: int = 8, min_probability: float = 0.01, min_down: float = 0.3):
-        import trimesh
-
-        transforms, probabilities = trimesh.poses.compute_stable_poses(trimesh.convex.convex_hull(points_O))
-        order = [k for k in np.argsort(-np.asarray(probabilities)) if probabilities[k] >= min_probability]
-        self.faces_R_WO = [np.asarray(transforms[k])[:3, :3] for k in order[:max_faces]]
-        self.approaches_O = np.asarray(approaches_O, float).reshape(-1, 3)
-        self.goal_approach_O = None if goal_approach_O is None else np.asarray(goal_approach_O, float)
-        self.min_down = min_down
-        down = np.stack([self._down(R, self.approaches_O) for R in self.faces_R_WO]) if self.faces_R_WO else \
-            np.zeros((0, len(self.approaches_O)), bool)
-        self.linked = (down.astype(int) @ down.T.astype(int)) > 0  # faces x faces: one grasp points down in both
-        self.to_goal = self._distances([k for k, R in enumerate(self.faces_R_WO) if self.at_goal(R)])
-
-    def _down(self, R_WO: np.ndarray, approaches_O: np.ndarray) -> np.ndarray:
-        return approaches_O @ (R_WO.T @ Z_W) < -self.min_down
+    def __init__(self, grasp_ok: np.ndarray, goal_ok: np.ndarray):
+        self.grasp_ok = np.asarray(grasp_ok, bool)
+        self.goal_ok = np.asarray(goal_ok, bool)
+        ok = self.grasp_ok.astype(int)
+        self.linked = (ok @ ok.T) > 0
+        self.to_goal = self._distances(list(np.flatnonzero(self.goal_ok)))
+        # Per grasp: the fewest placements to a goal face from the faces it can put the object on.
+        masked = np.where(self.grasp_ok, self.to_goal[:, None], np.inf)
+        self.progress = masked.min(axis=0) if len(masked) else np.full(self.grasp_ok.shape[1], np.inf)
 
     def _distances(self, goals: list[int]) -> np.ndarray:
         """Placements from each face to a goal face (breadth-first over `linked`; inf: none)."""
-        dist = np.full(len(self.faces_R_WO), np.inf)
+        dist = np.full(len(self.goal_ok), np.inf)
         queue = deque(goals)
         dist[goals] = 0
         while queue:
@@ -57,42 +57,25 @@ class TurnGraph:
                     queue.append(j)
         return dist
 
-    def at_goal(self, R_WO: np.ndarray) -> bool:
-        """Whether the goal grasp points down with the object in orientation R_WO (no goal: always)."""
-        return self.goal_approach_O is None or bool(self._down(R_WO, self.goal_approach_O[None])[0])
+    def reachable(self, usable_now: np.ndarray) -> np.ndarray:
+        """Faces one placement can bring the object to with one of the grasps usable now (bool per grasp)."""
+        return self.grasp_ok[:, np.asarray(usable_now, bool)].any(axis=1)
 
-    def reachable(self, R_WO: np.ndarray, approaches_O: np.ndarray | None = None) -> list[int]:
-        """Faces one placement can bring the object to from orientation R_WO, with one of
-        `approaches_O` (default: all the graph's grasps) pointing down before and after."""
-        approaches = self.approaches_O if approaches_O is None else np.asarray(approaches_O, float).reshape(-1, 3)
-        usable = approaches[self._down(R_WO, approaches)]
-        return [k for k, R in enumerate(self.faces_R_WO) if self._down(R, usable).any()]
-
-    def placements_needed(self, R_WO: np.ndarray) -> float:
-        """0 if the goal grasp points down at R_WO, else 1 + the fewest placements from a face
-        reachable from there to a goal face (inf: no sequence of faces gets there)."""
-        if self.at_goal(R_WO):
+    def placements_needed(self, goal_now: bool, reachable: np.ndarray) -> float:
+        """0 if the goal grasp is usable now, else 1 + the fewest placements from a `reachable` face
+        to a goal face (inf: no sequence of faces gets there)."""
+        if goal_now:
             return 0.0
-        return 1.0 + min((float(self.to_goal[k]) for k in self.reachable(R_WO)), default=np.inf)
+        return 1.0 + float(self.to_goal[np.asarray(reachable, bool)].min(initial=np.inf))
 
-    def progress(self, approaches_O: np.ndarray) -> np.ndarray:
-        """Per grasp, the fewest placements to a goal face from the faces where it points down (inf:
-        none): a pick with a grasp of lower value can turn the object closer to the goal."""
-        approaches = np.asarray(approaches_O, float).reshape(-1, 3)
-        out = np.full(len(approaches), np.inf)
-        for k, R in enumerate(self.faces_R_WO):
-            down = self._down(R, approaches)
-            out[down] = np.minimum(out[down], self.to_goal[k])
-        return out
-
-    def next_faces(self, R_WO: np.ndarray, approaches_O: np.ndarray | None = None, limit: int = 2) -> list[np.ndarray]:
-        """R_WO of up to `limit` faces reachable from R_WO that are closest to a goal face, most
-        probable first (faces with no way to a goal are left out)."""
-        reachable = [k for k in self.reachable(R_WO, approaches_O) if np.isfinite(self.to_goal[k])]
-        if not reachable:
+    def next_faces(self, reachable: np.ndarray, limit: int = 2) -> list[int]:
+        """Up to `limit` of the `reachable` faces closest to a goal face, most probable first (none
+        if no reachable face leads to a goal)."""
+        faces = np.flatnonzero(np.asarray(reachable, bool) & np.isfinite(self.to_goal))
+        if not len(faces):
             return []
-        best = min(self.to_goal[k] for k in reachable)
-        return [self.faces_R_WO[k] for k in reachable if self.to_goal[k] == best][:limit]
+        best = self.to_goal[faces].min()
+        return [int(k) for k in faces if self.to_goal[k] == best][:limit]
 
 
 def yaw_turns(X_WO: np.ndarray, p_OScm: np.ndarray, num: int) -> list[np.ndarray]:
@@ -121,4 +104,4 @@ def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
     return out
 
 
-__all__ = ["TurnGraph", "approach_down", "yaw_turns"]
+__all__ = ["TurnGraph", "approach_down", "resting_faces", "yaw_turns"]
