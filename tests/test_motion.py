@@ -81,6 +81,27 @@ def test_transfer_carries_the_spoon_around_the_mug(setup):
     assert world.held is None  # plan_transfer leaves the world as it found it
 
 
+def test_re_attaching_the_held_grasp_keeps_the_object_on_the_gripper(setup):
+    """Setting the same held grasp again leaves its shapes on the gripper (no rebuild of the checker);
+    a block that empties the hand, as a grasp screen does, puts them back when it ends."""
+    world, ik, held, _ = setup
+    p = world.object_pose("mug")[:3, 3]
+
+    def gripper_contacts():
+        return sorted(round(c.distance_m, 6) for c in world.contacts(q, 0.1) if c.robot_body.startswith("gripper_base"))
+
+    with world.scoped():
+        world.set_held(held)
+        q = ik.solve(down(p[0], p[1] + 0.2, 0.09)).q
+        attached = gripper_contacts()
+        world.set_held(HeldObject(held.name, held.grasp))
+        assert gripper_contacts() == attached
+        with world.scoped():
+            world.set_held(None)
+            assert gripper_contacts() != attached
+        assert gripper_contacts() == attached
+
+
 def test_padding_keeps_the_palm_and_a_held_object_off_the_environment(setup):
     world, ik, held, _ = setup
     p = world.object_pose("mug")[:3, 3]
