@@ -32,7 +32,7 @@ from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
-from regrasp_tamp.turnover import TurnGraph, approach_down, resting_faces, yaw_turns
+from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
 
@@ -54,9 +54,11 @@ class PlannerConfig:
     recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
+    resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (see `views`)
     turn_faces: int = 8  # resting faces of an object's hull in its `TurnGraph`
     turn_views: int = 2  # faces on the way to the goal shown to the sampler (see `views`)
     turn_grasps: int = 16  # the target's picks: beyond the best `grasps_per_edge`, this many that turn it
+    turn_yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
     motion_time_limit_s: float = 5.0
@@ -72,7 +74,7 @@ class Edge:
     place: PlaceOperation
 
 
-class _Search:
+class _Search(TurnOverSteering):
     """One planning query's graph, streams and bookkeeping."""
 
     def __init__(self, scene: Scene, sampler, config: PlannerConfig, seed: int, deadline: float,
@@ -90,15 +92,14 @@ class _Search:
         self._pick_grasps: dict[tuple[int, str], list[Grasp]] = {}
         self._picks: dict[tuple[int, str, int], GraspOperation | None] = {}
         self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
-        self._turn_graphs: dict[str, TurnGraph] = {}
-        self._faces: dict[str, list[np.ndarray]] = {}
-        self._reachable: dict[tuple[int, str], np.ndarray] = {}
+        self._resting: dict[str, list[np.ndarray]] = {}
+        self._near_com: dict[str, list[Grasp]] = {}
         self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
-        self._target_X_OG = X_OG_from_grasp(scene.target_grasp)
+        self.init_turn_overs()
 
     # ---- nodes ------------------------------------------------------------------------------
 
@@ -174,11 +175,12 @@ class _Search:
         if node.depth >= self.config.max_depth:
             return
         for mover in self.movers(node, target_only):
-            views = self.views(node, mover)
+            views = {on_table: self.views(node, mover, on_table) for on_table in (True, False)}
             for support, cloud_or_xy in self.supports_for(node, mover):
                 if time.perf_counter() > self.deadline:
                     return
-                sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
+                sampled = [p for X_view in views[support.startswith(TABLE)]
+                           for p in self.sampled(mover, X_view, support, cloud_or_xy)]
                 taken = 0
                 for placement in self.candidates(node, mover, sampled):
                     if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
@@ -209,75 +211,47 @@ class _Search:
         grasps = [node.held_grasp] if node.held == mover else []
         return grasps + ([self.scene.target_grasp] if mover == self.target else [])
 
-    def from_above(self, X_WO: np.ndarray, X_OGs: list[np.ndarray]) -> np.ndarray:
-        """Per grasp X_OG, whether it can take the object at X_WO from above: its approach z_G has
-        z_W below -`min_approach_down` and the open gripper is clear of the table (no IK)."""
-        out = np.zeros(len(X_OGs), bool)
-        for k, X_OG in enumerate(X_OGs):
-            X_WG = X_WO @ X_OG
-            out[k] = X_WG[2, 2] < -self.config.min_approach_down and not self.checker.gripper_in_table(X_WG)
-        return out
-
-    def turn_graph(self, name: str) -> TurnGraph:
-        """`name`'s resting faces on the table (`resting_faces` of its cloud's hull, kept as X_WO in
-        `self._faces`) linked by its grasps near the centre of mass; the target grasp is the
-        target's goal."""
-        if name not in self._turn_graphs:
-            X_WO = self.placements.observed[name]
-            points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
-            X_WP = np.eye(4)
-            X_WP[:3, 3] = [X_WO[0, 3], X_WO[1, 3], float(self.scene.X_WT[2, 3])]  # the test ignores xy
-            faces = [X_WP @ X_PO for X_PO in resting_faces(points_O, self.config.turn_faces)]
-            X_OGs = [self.X_OG(g) for g in self.near_com_grasps(name)]
-            grasp_ok = np.array([self.from_above(X, X_OGs) for X in faces], bool).reshape(len(faces), len(X_OGs))
-            goal_ok = np.array([name != self.target or self.from_above(X, [self._target_X_OG])[0] for X in faces])
-            self._faces[name] = faces
-            self._turn_graphs[name] = TurnGraph(grasp_ok, goal_ok)
-        return self._turn_graphs[name]
-
-    def reachable_faces(self, node: Node, mover: str) -> np.ndarray:
-        """The mover's resting faces one placement can bring it to from this node (bool per face):
-        with the held grasp if it is in the hand, else with a grasp usable from above where it is."""
-        key = (node.id, mover)
-        if key not in self._reachable:
-            graph = self.turn_graph(mover)
-            if node.held == mover:
-                X_OG = self.X_OG(node.held_grasp)
-                self._reachable[key] = np.array([self.from_above(X, [X_OG])[0] for X in self._faces[mover]], bool)
-            else:
-                X_OGs = [self.X_OG(g) for g in self.near_com_grasps(mover)]
-                self._reachable[key] = graph.reachable(self.from_above(node.poses[mover], X_OGs))
-        return self._reachable[key]
-
-    def placements_needed(self, node: Node) -> float:
-        """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
-        at most `max_depth`."""
-        graph = self.turn_graph(self.target)
-        goal_now = node.held != self.target and bool(self.from_above(node.poses[self.target], [self._target_X_OG])[0])
-        return min(graph.placements_needed(goal_now, self.reachable_faces(node, self.target)),
-                   float(self.config.max_depth))
-
-    def views(self, node: Node, mover: str) -> list[np.ndarray]:
+    def views(self, node: Node, mover: str, on_table: bool) -> list[np.ndarray]:
         """Poses X_WO in which the mover's cloud is shown to the placement sampler (samplers mostly
-        keep the orientation they are shown). Where it is; turned so that each grasp constraining
-        its placement approaches straight down; and turned onto the resting faces one placement
-        reaches that are closest to a goal face (`TurnGraph.next_faces`; a turn-over may take more
-        than one placement)."""
+        keep the orientation they are shown). Where it is; for each grasp constraining its
+        placement, turned so that it approaches straight down and, for a support other than the
+        table, turned into each resting orientation of the cloud's hull in which it approaches
+        from above (trimesh; a tilted pose on a support, like the teaser's spoon on the mug, comes
+        from these; on the table the object's faces below stand for them); and turned onto the
+        resting faces of the object one placement reaches that are closest to a goal face
+        (`TurnGraph.next_faces`; a turn-over may take more than one placement)."""
         X_now = self.world_pose(node, mover)
         grasps = self.constraining_grasps(node, mover)
-        views = [X_now] + [approach_down(X_now, X_OG_from_grasp(g)) for g in grasps]
-        if grasps:
+        orientations = []
+        for grasp in grasps:
+            X_OG = self.X_OG(grasp)
+            orientations.append(approach_down(X_now, X_OG)[:3, :3])
+            if not (on_table and self.turning):
+                orientations += [R for R in self.resting_orientations(mover)
+                                 if (R @ X_OG[:3, 2])[2] < -self.config.min_approach_down]
+        if grasps and self.turning:
             graph = self.turn_graph(mover)
-            for k in graph.next_faces(self.reachable_faces(node, mover), self.config.turn_views):
-                X = X_now.copy()
-                X[:3, :3] = self._faces[mover][k][:3, :3]
-                views.append(X)
+            for k in graph.next_faces(self.reachable_faces(node, mover, valid_picks=True), self.config.turn_views):
+                orientations.append(self._faces[mover][k][:3, :3])
+        views = [X_now]
+        for R_WO in orientations:
+            X = X_now.copy()
+            X[:3, :3] = R_WO
+            views.append(X)
         return views
+
+    def resting_orientations(self, name: str) -> list[np.ndarray]:
+        """R_WO of the `resting_views` most probable resting orientations of the hull of `name`'s cloud."""
+        if name not in self._resting:
+            X_WO = self.placements.observed[name]
+            points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
+            self._resting[name] = [X[:3, :3] for X in resting_faces(points_O, self.config.resting_views)]
+        return self._resting[name]
 
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
         about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
-        first), then by score."""
+        first), then by how far the target's resting face is from a goal face, then by score."""
         with self.timer.time("nodes"):
             asset = self.assets[mover]
             r_mover = self.radius[mover]
@@ -298,7 +272,8 @@ class _Search:
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
             fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
-        order = sorted(range(len(out)), key=lambda k: (*fails[k], -out[k].score))
+        to_goal = self.faces_to_goal(node, mover, out)
+        order = sorted(range(len(out)), key=lambda k: (*fails[k], to_goal[k], -out[k].score))
         return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
@@ -362,7 +337,7 @@ class _Search:
                 X_WO = node.poses[mover]
                 grasps = self.near_com_grasps(mover)
                 order = list(range(min(len(grasps), self.config.grasps_per_edge)))
-                if mover == self.target:  # and the target's grasps that can turn it closest to a goal face
+                if mover == self.target and self.turning:  # and its grasps that turn it closest to a goal face
                     progress = self.turn_graph(mover).progress
                     usable = self.from_above(X_WO, [self.X_OG(g) for g in grasps])
                     turning = [k for k in np.flatnonzero(usable & np.isfinite(progress)) if k >= len(order)]
@@ -374,9 +349,11 @@ class _Search:
     def near_com_grasps(self, name: str) -> list[Grasp]:
         """`name`'s grasp candidates near its centre of mass, best first (farther out, gravity's lever
         arm turns the object in the fingers)."""
-        p_OScm = get_asset(self.assets[name]).p_OScm
-        return [c.grasp for c in self.grasps.candidates(name)
-                if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+        if name not in self._near_com:
+            p_OScm = get_asset(self.assets[name]).p_OScm
+            self._near_com[name] = [c.grasp for c in self.grasps.candidates(name)
+                                    if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+        return self._near_com[name]
 
     def X_OG(self, grasp: Grasp) -> np.ndarray:
         """X_OG of a grasp (cached; the grasp keeps its id)."""
@@ -564,11 +541,14 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         """Best-first key: steps so far + estimated placements still needed + the sibling penalty (moving
         another object first counts half a step more); ties go to the newest node."""
         if config.search == "dfs":
-            key = -node.depth - (0.5 if target_only else 0.0)
-        else:
+            key, tie = -node.depth - (0.5 if target_only else 0.0), next(counter)
+        elif search.turning:
             key = (node.depth + (0.0 if target_only else 0.5) + search.placements_needed(node)
                    + config.sibling_penalty * yielded.get((node.id, target_only), 0))
-        heapq.heappush(frontier, (key, -next(counter), node.id, target_only))
+            tie = -next(counter)
+        else:
+            key, tie = node.depth + (0.0 if target_only else 0.5), next(counter)
+        heapq.heappush(frontier, (key, tie, node.id, target_only))
 
     generators: dict[tuple[int, bool], Iterator[Node]] = {}
 

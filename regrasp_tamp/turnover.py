@@ -16,7 +16,11 @@ from collections import deque
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.placement.geometry import yaw_matrix
+from regrasp_tamp.plan import Node, Placement
+from regrasp_tamp.scene import Grasp
+from regrasp_tamp.streams import free_table_spots
 
 
 def resting_faces(points_O: np.ndarray, max_faces: int = 8, min_probability: float = 0.01) -> list[np.ndarray]:
@@ -78,6 +82,133 @@ class TurnGraph:
         return [int(k) for k in faces if self.to_goal[k] == best][:limit]
 
 
+class TurnOverSteering:
+    """The part of the planner's search that steers the target over its resting faces on the table:
+    each object's `TurnGraph` (faces of its model, grasps screened on them), the faces a node can
+    reach, the placements it still needs (the best-first key) and the faces to show the sampler.
+    Mixed into the search, which provides `scene`, `config`, `nodes`, `checker`, `timer`,
+    `placements`, `assets`, `radius`, `target`, `set_world`, `world_pose`, `near_com_grasps`,
+    `pick_grasps`, `pick` and `X_OG`."""
+
+    def init_turn_overs(self) -> None:
+        self._turn_graphs: dict[str, TurnGraph] = {}
+        self._faces: dict[str, list[np.ndarray]] = {}
+        self._reachable: dict[tuple[int, str, bool], np.ndarray] = {}
+        self._goal_screens: dict[int, bool] = {}
+        self._turning: bool | None = None
+
+    @property
+    def turning(self) -> bool:
+        """Does the search steer the target over its resting faces (`TurnGraph`)? Only when a face
+        where the target grasp passes its screen can be reached from another face: elsewhere (a
+        goal only on a support, as in the teaser, or no face linked to a goal face) the faces say
+        nothing about the way there, and the search ranks by steps alone."""
+        if self._turning is None:
+            to_goal = self.turn_graph(self.target).to_goal
+            self._turning = bool(np.any(np.isfinite(to_goal) & (to_goal > 0)))
+        return self._turning
+
+    def from_above(self, X_WO: np.ndarray, X_OGs: list[np.ndarray]) -> np.ndarray:
+        """Per grasp X_OG, whether it can take the object at X_WO from above: its approach z_G has
+        z_W below -`min_approach_down` and the open gripper is clear of the table (no IK)."""
+        out = np.zeros(len(X_OGs), bool)
+        for k, X_OG in enumerate(X_OGs):
+            X_WG = X_WO @ X_OG
+            out[k] = X_WG[2, 2] < -self.config.min_approach_down and not self.checker.gripper_in_table(X_WG)
+        return out
+
+    def turn_graph(self, name: str) -> TurnGraph:
+        """`name`'s resting faces on the table (`resting_faces` of its model's hull, as X_WO at a free
+        table spot in `self._faces`) linked by its grasps near the centre of mass: a grasp links the
+        faces where it passes `screen_grasp` at one of `turn_yaws` turns about z_W, the other objects
+        where they start; the target grasp is the target's goal."""
+        if name not in self._turn_graphs:
+            root = self.nodes[0]
+            others = {n: X for n, X in root.poses.items() if n != name}
+            spots = free_table_spots(others, self.radius, np.array(self.config.table_spots_xy))
+            xy = spots[0] if spots else self.placements.observed[name][:2, 3]
+            X_WP = np.eye(4)
+            X_WP[:3, 3] = [xy[0], xy[1], float(self.scene.X_WT[2, 3])]
+            points_O = np.asarray(get_asset(self.assets[name]).mesh.vertices)
+            faces = [X_WP @ X_PO for X_PO in resting_faces(points_O, self.config.turn_faces)]
+            grasps = self.near_com_grasps(name)
+            with self.timer.time("grasps"):
+                self.set_world(root, hand_empty=True)
+                grasp_ok = np.array([self.screens_on_face(name, X, grasps) for X in faces], bool)
+                grasp_ok = grasp_ok.reshape(len(faces), len(grasps))
+                goal_ok = np.array([name != self.target or self.screens_on_face(name, X, [self.scene.target_grasp])[0]
+                                    for X in faces], bool)
+            self._faces[name] = faces
+            self._turn_graphs[name] = TurnGraph(grasp_ok, goal_ok)
+        return self._turn_graphs[name]
+
+    def screens_on_face(self, name: str, X_WO: np.ndarray, grasps: list[Grasp]) -> np.ndarray:
+        """Per grasp: does it pass `screen_grasp` with `name` at X_WO turned about z_W by one of
+        `turn_yaws` angles? (the cheap `from_above` test first)."""
+        turns = yaw_turns(X_WO, get_asset(self.assets[name]).p_OScm, self.config.turn_yaws)
+        out = np.zeros(len(grasps), bool)
+        for X in turns:
+            todo = np.flatnonzero(~out & self.from_above(X, [self.X_OG(g) for g in grasps]))
+            for k in todo:
+                out[k] = self.checker.screen_grasp(name, grasps[k], X) is None
+        return out
+
+    def reachable_faces(self, node: Node, mover: str, valid_picks: bool = False) -> np.ndarray:
+        """The mover's resting faces one placement can bring it to from this node (bool per face):
+        with the held grasp if it is in the hand, else with a grasp that passes the screen where it
+        is (`valid_picks`: that is a valid `pick` there, the full check)."""
+        key = (node.id, mover, valid_picks)
+        if key not in self._reachable:
+            graph = self.turn_graph(mover)
+            if node.held == mover:
+                with self.timer.time("grasps"):
+                    self.set_world(node, hand_empty=True)
+                    self._reachable[key] = np.array([self.screens_on_face(mover, X, [node.held_grasp])[0]
+                                                     for X in self._faces[mover]], bool)
+            else:
+                ids = {id(g): k for k, g in enumerate(self.near_com_grasps(mover))}
+                usable = np.zeros(graph.grasp_ok.shape[1], bool)
+                picks = self.pick_grasps(node, mover)
+                usable[[ids[id(g)] for k, g in enumerate(picks)
+                        if id(g) in ids and (not valid_picks or self.pick(node, mover, k))]] = True
+                self._reachable[key] = graph.reachable(usable)
+        return self._reachable[key]
+
+    def placements_needed(self, node: Node) -> float:
+        """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
+        at most `max_depth`."""
+        graph = self.turn_graph(self.target)
+        if node.id not in self._goal_screens:
+            with self.timer.time("edges"):
+                self.set_world(node, hand_empty=True)
+                self._goal_screens[node.id] = node.held != self.target and self.checker.screen_grasp(
+                    self.target, self.scene.target_grasp, node.poses[self.target]) is None
+        goal_now = self._goal_screens[node.id]
+        checked = (node.id, self.target, True) in self._reachable  # the node's views have run the full picks
+        return min(graph.placements_needed(goal_now, self.reachable_faces(node, self.target, checked)),
+                   float(self.config.max_depth))
+
+    def resting_face(self, name: str, X_WO: np.ndarray, max_tilt_deg: float = 20.0) -> int | None:
+        """The index of `name`'s face (in its `TurnGraph`) it rests on at X_WO: the face whose up
+        direction is within `max_tilt_deg` of z_W seen in O; None if none is."""
+        up_O = np.array([X[:3, :3].T @ [0.0, 0.0, 1.0] for X in self._faces[name]])
+        cosines = up_O @ (X_WO[:3, :3].T @ [0.0, 0.0, 1.0])
+        k = int(np.argmax(cosines))
+        return k if cosines[k] > np.cos(np.radians(max_tilt_deg)) else None
+
+    def faces_to_goal(self, node: Node, mover: str, placements: list[Placement]) -> list[float]:
+        """Per placement of the target: how many placements its resting face still is from a goal
+        face (`TurnGraph`); off the faces (on a support, tilted), as many as from where it is now.
+        0 for the other objects, and when the search is not `turning`."""
+        if mover != self.target or not self.turning:
+            return [0.0] * len(placements)
+        to_goal = self.turn_graph(mover).to_goal
+        now = self.resting_face(mover, self.world_pose(node, mover))
+        now = float(to_goal.max(initial=0.0) if now is None else to_goal[now])
+        faces = [self.resting_face(mover, p.X_WO) for p in placements]
+        return [now if k is None else float(to_goal[k]) for k in faces]
+
+
 def yaw_turns(X_WO: np.ndarray, p_OScm: np.ndarray, num: int) -> list[np.ndarray]:
     """X_WO and its turns by 2 pi k / num about the vertical line through the centre of mass p_OScm."""
     p_WScm = X_WO[:3, :3] @ p_OScm + X_WO[:3, 3]
@@ -104,4 +235,4 @@ def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
     return out
 
 
-__all__ = ["TurnGraph", "approach_down", "resting_faces", "yaw_turns"]
+__all__ = ["TurnGraph", "TurnOverSteering", "approach_down", "resting_faces", "yaw_turns"]

@@ -43,3 +43,64 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
     assert graph.placements_needed(False, upright) == np.inf
     assert graph.next_faces(upright) == []
     assert graph.progress[0] == np.inf
+
+
+def _search(scene_path):
+    import time
+
+    from regrasp_tamp.placement import HeuristicSampler
+    from regrasp_tamp.plan import TABLE
+    from regrasp_tamp.planner import PlannerConfig, _observe, _Search
+    from regrasp_tamp.scene import Scene
+    from regrasp_tamp.streams import StageTimer
+
+    scene = Scene.from_yaml(scene_path)
+    observed, clouds = _observe(scene, None)
+    search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
+                     observed)
+    held = scene.held_object
+    poses = {n: X for n, X in observed.items() if held is None or n != held.name}
+    root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
+                           {n: TABLE for n in poses})
+    return scene, search, root
+
+
+def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
+    """bench_06: the hammer lies on a face where the target grasp would pass through the table; the
+    search's turn graph over the faces of the hammer's model shows the sampler a face nearer a goal
+    face and ranks placements on it first."""
+    from regrasp_tamp.assets.library import get_asset
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    graph = search.turn_graph(target)
+    faces = search._faces[target]
+    vertices_O = np.asarray(get_asset(scene.object(target).asset).mesh.vertices)
+    for X_WO in faces:  # every face pose rests on the table top
+        assert abs((vertices_O @ X_WO[:3, :3].T + X_WO[:3, 3])[:, 2].min() - scene.X_WT[2, 3]) < 1e-6
+    start = search.resting_face(target, root.poses[target])
+    assert search.turning and graph.goal_ok.any() and not graph.goal_ok[start]
+    reachable = search.reachable_faces(root, target, valid_picks=True)
+    next_faces = graph.next_faces(reachable, search.config.turn_views)
+    assert next_faces and all(graph.to_goal[k] < graph.to_goal[start] for k in next_faces)
+    assert search.placements_needed(root) == 1 + graph.to_goal[next_faces[0]]
+    views = search.views(root, target, on_table=True)
+    R_next = faces[next_faces[0]][:3, :3]
+    assert any(np.allclose(V[:3, :3], R_next) for V in views)
+    # A placement on the nearer face comes before one on the start face, whatever the scores.
+    X_next = root.poses[target].copy()
+    X_next[:3, :3] = R_next
+    ranked = search.faces_to_goal(root, target, [Placement(target, TABLE, root.poses[target], 0.9),
+                                                 Placement(target, TABLE, X_next, 0.5)])
+    assert ranked[1] < ranked[0]
+
+
+def test_the_search_does_not_steer_when_no_face_leads_to_a_goal(teaser_path):
+    """The teaser's spoon has no face on the table where the target grasp passes: its goal is on the
+    mug, so the search ranks by steps alone."""
+    scene, search, root = _search(teaser_path)
+    graph = search.turn_graph(scene.target_object)
+    assert not graph.goal_ok.any() and not search.turning
+    assert search.faces_to_goal(root, scene.target_object, []) == []
