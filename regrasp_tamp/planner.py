@@ -21,7 +21,6 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
@@ -29,11 +28,11 @@ from regrasp_tamp.contact import settle
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
-from regrasp_tamp.placement.geometry import yaw_matrix
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
+from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006
 
@@ -55,8 +54,13 @@ class PlannerConfig:
     recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
-    resting_views: int = 2  # resting orientations of a hull tried as sampler views (see `views`)
-    min_approach_down: float = 0.3  # ... when the constraining grasp's approach has z_W below minus this
+    resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (see `views`)
+    turn_faces: int = 8  # resting faces of an object's hull in its `TurnGraph`
+    turn_views: int = 2  # faces on the way to the goal shown to the sampler (see `views`)
+    turn_grasps: int = 16  # the target's picks: beyond the best `grasps_per_edge`, this many that turn it
+    turn_yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
+    min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
+    sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
     motion_time_limit_s: float = 5.0
 
 
@@ -70,7 +74,7 @@ class Edge:
     place: PlaceOperation
 
 
-class _Search:
+class _Search(TurnOverSteering):
     """One planning query's graph, streams and bookkeeping."""
 
     def __init__(self, scene: Scene, sampler, config: PlannerConfig, seed: int, deadline: float,
@@ -89,11 +93,13 @@ class _Search:
         self._picks: dict[tuple[int, str, int], GraspOperation | None] = {}
         self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
         self._resting: dict[str, list[np.ndarray]] = {}
+        self._near_com: dict[str, list[Grasp]] = {}
         self._drake_verdicts: dict[int, bool] = {}
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
+        self.init_turn_overs()
 
     # ---- nodes ------------------------------------------------------------------------------
 
@@ -169,11 +175,12 @@ class _Search:
         if node.depth >= self.config.max_depth:
             return
         for mover in self.movers(node, target_only):
-            views = self.views(node, mover)
+            views = {on_table: self.views(node, mover, on_table) for on_table in (True, False)}
             for support, cloud_or_xy in self.supports_for(node, mover):
                 if time.perf_counter() > self.deadline:
                     return
-                sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
+                sampled = [p for X_view in views[support.startswith(TABLE)]
+                           for p in self.sampled(mover, X_view, support, cloud_or_xy)]
                 taken = 0
                 for placement in self.candidates(node, mover, sampled):
                     if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
@@ -204,40 +211,47 @@ class _Search:
         grasps = [node.held_grasp] if node.held == mover else []
         return grasps + ([self.scene.target_grasp] if mover == self.target else [])
 
-    def views(self, node: Node, mover: str) -> list[np.ndarray]:
-        """Poses X_WO in which the mover's cloud is shown to the placement sampler. Where it is; and,
-        for each grasp that constrains its placement, turned so that grasp approaches straight down,
-        and turned into each resting orientation of the cloud's hull (trimesh) in which it approaches
-        from above. (Samplers mostly keep the orientation they are shown; a grasp on a table-top
-        object must come from above.)"""
+    def views(self, node: Node, mover: str, on_table: bool) -> list[np.ndarray]:
+        """Poses X_WO in which the mover's cloud is shown to the placement sampler (samplers mostly
+        keep the orientation they are shown). Where it is; for each grasp constraining its
+        placement, turned so that it approaches straight down and, for a support other than the
+        table, turned into each resting orientation of the cloud's hull in which it approaches
+        from above (trimesh; a tilted pose on a support, like the teaser's spoon on the mug, comes
+        from these; on the table the object's faces below stand for them); and turned onto the
+        resting faces of the object one placement reaches that are closest to a goal face
+        (`TurnGraph.next_faces`; a turn-over may take more than one placement)."""
         X_now = self.world_pose(node, mover)
+        grasps = self.constraining_grasps(node, mover)
+        orientations = []
+        for grasp in grasps:
+            X_OG = self.X_OG(grasp)
+            orientations.append(approach_down(X_now, X_OG)[:3, :3])
+            if not (on_table and self.turning):
+                orientations += [R for R in self.resting_orientations(mover)
+                                 if (R @ X_OG[:3, 2])[2] < -self.config.min_approach_down]
+        if grasps and self.turning:
+            graph = self.turn_graph(mover)
+            for k in graph.next_faces(self.reachable_faces(node, mover, valid_picks=True), self.config.turn_views):
+                orientations.append(self._faces[mover][k][:3, :3])
         views = [X_now]
-        for grasp in self.constraining_grasps(node, mover):
-            X_OG = X_OG_from_grasp(grasp)
-            views.append(approach_down(X_now, X_OG))
-            for R_WO in self.resting_orientations(mover):
-                if (R_WO @ X_OG[:3, 2])[2] < -self.config.min_approach_down:
-                    X = X_now.copy()
-                    X[:3, :3] = R_WO
-                    views.append(X)
+        for R_WO in orientations:
+            X = X_now.copy()
+            X[:3, :3] = R_WO
+            views.append(X)
         return views
 
     def resting_orientations(self, name: str) -> list[np.ndarray]:
-        """R_WO of the most probable resting orientations of the hull of `name`'s cloud on a plane."""
+        """R_WO of the `resting_views` most probable resting orientations of the hull of `name`'s cloud."""
         if name not in self._resting:
-            import trimesh
-
             X_WO = self.placements.observed[name]
             points_O = (self.placements.clouds_W[name] - X_WO[:3, 3]) @ X_WO[:3, :3]
-            transforms, probabilities = trimesh.poses.compute_stable_poses(trimesh.convex.convex_hull(points_O))
-            order = np.argsort(-np.asarray(probabilities))[: self.config.resting_views]
-            self._resting[name] = [np.asarray(transforms[k])[:3, :3] for k in order]
+            self._resting[name] = [X[:3, :3] for X in resting_faces(points_O, self.config.resting_views)]
         return self._resting[name]
 
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
         about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
-        first), then by score."""
+        first), then by how far the target's resting face is from a goal face, then by score."""
         with self.timer.time("nodes"):
             asset = self.assets[mover]
             r_mover = self.radius[mover]
@@ -248,7 +262,7 @@ class _Search:
                 X0 = placement.X_WO
                 others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
-                for X in _turned(X0, asset, self.config.table_yaws if on_table else 1):
+                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1):
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
@@ -258,7 +272,8 @@ class _Search:
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
             fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
-        order = sorted(range(len(out)), key=lambda k: (*fails[k], -out[k].score))
+        to_goal = self.faces_to_goal(node, mover, out)
+        order = sorted(range(len(out)), key=lambda k: (*fails[k], to_goal[k], -out[k].score))
         return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
@@ -319,14 +334,32 @@ class _Search:
         if key not in self._pick_grasps:
             with self.timer.time("edges"):
                 self.set_world(node)
-                p_OScm = get_asset(self.assets[mover]).p_OScm
-                # Farther from the centre of mass, gravity's lever arm turns the object in the fingers.
-                near = [c.grasp for c in self.grasps.candidates(mover)
-                        if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
                 X_WO = node.poses[mover]
-                self._pick_grasps[key] = [g for g in near[: self.config.grasps_per_edge]
-                                          if self.checker.screen_grasp(mover, g, X_WO) is None]
+                grasps = self.near_com_grasps(mover)
+                order = list(range(min(len(grasps), self.config.grasps_per_edge)))
+                if mover == self.target and self.turning:  # and its grasps that turn it closest to a goal face
+                    progress = self.turn_graph(mover).progress
+                    usable = self.from_above(X_WO, [self.X_OG(g) for g in grasps])
+                    turning = [k for k in np.flatnonzero(usable & np.isfinite(progress)) if k >= len(order)]
+                    order += sorted(turning, key=lambda k: progress[k])[: self.config.turn_grasps]
+                self._pick_grasps[key] = [grasps[k] for k in order
+                                          if self.checker.screen_grasp(mover, grasps[k], X_WO) is None]
         return self._pick_grasps[key]
+
+    def near_com_grasps(self, name: str) -> list[Grasp]:
+        """`name`'s grasp candidates near its centre of mass, best first (farther out, gravity's lever
+        arm turns the object in the fingers)."""
+        if name not in self._near_com:
+            p_OScm = get_asset(self.assets[name]).p_OScm
+            self._near_com[name] = [c.grasp for c in self.grasps.candidates(name)
+                                    if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+        return self._near_com[name]
+
+    def X_OG(self, grasp: Grasp) -> np.ndarray:
+        """X_OG of a grasp (cached; the grasp keeps its id)."""
+        if id(grasp) not in self._X_OG:
+            self._X_OG[id(grasp)] = (grasp, X_OG_from_grasp(grasp))
+        return self._X_OG[id(grasp)][1]
 
     def pick(self, node: Node, mover: str, k: int) -> GraspOperation | None:
         """The full grasping operation of `pick_grasps(node, mover)[k]` if it is valid (cached)."""
@@ -354,9 +387,7 @@ class _Search:
             if time.perf_counter() > self.deadline:
                 return
             with self.timer.time("edges"):
-                if id(grasp) not in self._X_OG:
-                    self._X_OG[id(grasp)] = (grasp, X_OG_from_grasp(grasp))
-                if self.checker.gripper_in_table(X_WO @ self._X_OG[id(grasp)][1]):
+                if self.checker.gripper_in_table(X_WO @ self.X_OG(grasp)):
                     continue
                 self.set_world(node)
                 if self.checker.screen_grasp(mover, grasp, X_WO) is not None:
@@ -442,32 +473,6 @@ def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
 
 
-def _turned(X_WO: np.ndarray, asset: str, num: int) -> list[np.ndarray]:
-    """X_WO and its turns by 2 pi k / num about the vertical line through the object's centre of mass."""
-    p_WScm = X_WO[:3, :3] @ get_asset(asset).p_OScm + X_WO[:3, 3]
-    out = []
-    for k in range(num):
-        Y = yaw_matrix(2.0 * np.pi * k / num)
-        Y[:3, 3] = p_WScm - Y[:3, :3] @ p_WScm
-        out.append(Y @ X_WO)
-    return out
-
-
-def approach_down(X_WO: np.ndarray, X_OG: np.ndarray) -> np.ndarray:
-    """X_WO turned about its origin by the smallest rotation that points G's approach axis z_G along -z_W."""
-    a = X_WO[:3, :3] @ X_OG[:3, 2]
-    down = np.array([0.0, 0.0, -1.0])
-    axis = np.cross(a, down)
-    s, c = np.linalg.norm(axis), float(np.dot(a, down))
-    if s < 1e-9:
-        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        R = Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
-    out = X_WO.copy()
-    out[:3, :3] = R @ X_WO[:3, :3]
-    return out
-
-
 def _check_target(scene: Scene) -> str | None:
     """Why the target grasp can never be achieved by this gripper, or None."""
     from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
@@ -530,11 +535,20 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     counter = itertools.count()
     frontier: list = []
 
+    yielded: dict[tuple[int, bool], int] = {}
+
     def push(node: Node, target_only: bool) -> None:
-        key = node.depth + (0.0 if target_only else 0.5)
+        """Best-first key: steps so far + estimated placements still needed + the sibling penalty (moving
+        another object first counts half a step more); ties go to the newest node."""
         if config.search == "dfs":
-            key = -node.depth - (0.5 if target_only else 0.0)
-        heapq.heappush(frontier, (key, next(counter), node.id, target_only))
+            key, tie = -node.depth - (0.5 if target_only else 0.0), next(counter)
+        elif search.turning:
+            key = (node.depth + (0.0 if target_only else 0.5) + search.placements_needed(node)
+                   + config.sibling_penalty * yielded.get((node.id, target_only), 0))
+            tie = -next(counter)
+        else:
+            key, tie = node.depth + (0.0 if target_only else 0.5), next(counter)
+        heapq.heappush(frontier, (key, tie, node.id, target_only))
 
     generators: dict[tuple[int, bool], Iterator[Node]] = {}
 
@@ -559,6 +573,7 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         child = next(generators[(node_id, target_only)], None)
         if child is None:
             continue
+        yielded[(node_id, target_only)] = yielded.get((node_id, target_only), 0) + 1
         push(node, target_only)
         search.expanded += 1
         goal_op = search.goal_operation(child)

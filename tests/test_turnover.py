@@ -1,0 +1,106 @@
+"""The turn-over graph: resting faces of a hull, which faces one pick-and-place links, and how
+many placements a turn-over needs."""
+
+import itertools
+
+import numpy as np
+
+from regrasp_tamp.turnover import TurnGraph, resting_faces
+
+# A 20 x 10 x 6 cm box (O at its centre).
+CORNERS_O = np.array(list(itertools.product((-0.1, 0.1), (-0.05, 0.05), (-0.03, 0.03))))
+
+
+def test_a_box_rests_on_its_six_faces_largest_first():
+    faces = resting_faces(CORNERS_O)
+    assert len(faces) == 6
+    up_O = [X_PO[:3, :3].T @ [0.0, 0.0, 1.0] for X_PO in faces]
+    assert abs(up_O[0][2]) > 0.99 and abs(up_O[1][2]) > 0.99  # the 20 x 10 cm faces
+    for X_PO in faces:  # each pose rests on the plane z_P = 0
+        assert abs((CORNERS_O @ X_PO[:3, :3].T + X_PO[:3, 3])[:, 2].min()) < 1e-6
+
+
+# Faces 0 upright, 1 on its side, 2 upside down; grasp 0 works upright and on the side, grasp 1
+# on the side and upside down; the goal grasp only upside down.
+GRASP_OK = np.array([[True, False], [True, True], [False, True]])
+GOAL_OK = np.array([False, False, True])
+
+
+def test_turning_over_takes_two_placements_through_the_side():
+    graph = TurnGraph(GRASP_OK, GOAL_OK)
+    np.testing.assert_array_equal(graph.to_goal, [2, 1, 0])
+    upright = graph.reachable([True, False])  # resting upright, only grasp 0 is usable
+    np.testing.assert_array_equal(upright, [True, True, False])
+    assert graph.placements_needed(False, upright) == 2.0
+    assert graph.next_faces(upright) == [1]
+    assert graph.placements_needed(True, upright) == 0.0  # the goal grasp usable where it is
+    np.testing.assert_array_equal(graph.progress, [1, 0])  # grasp 1 can put it on the goal face
+
+
+def test_without_a_grasp_for_the_side_there_is_no_turn_over():
+    graph = TurnGraph(GRASP_OK[:, :1], GOAL_OK)
+    upright = graph.reachable([True])
+    assert graph.placements_needed(False, upright) == np.inf
+    assert graph.next_faces(upright) == []
+    assert graph.progress[0] == np.inf
+
+
+def _search(scene_path):
+    import time
+
+    from regrasp_tamp.placement import HeuristicSampler
+    from regrasp_tamp.plan import TABLE
+    from regrasp_tamp.planner import PlannerConfig, _observe, _Search
+    from regrasp_tamp.scene import Scene
+    from regrasp_tamp.streams import StageTimer
+
+    scene = Scene.from_yaml(scene_path)
+    observed, clouds = _observe(scene, None)
+    search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
+                     observed)
+    held = scene.held_object
+    poses = {n: X for n, X in observed.items() if held is None or n != held.name}
+    root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
+                           {n: TABLE for n in poses})
+    return scene, search, root
+
+
+def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
+    """bench_06: the hammer lies on a face where the target grasp would pass through the table; the
+    search's turn graph over the faces of the hammer's model shows the sampler a face nearer a goal
+    face and ranks placements on it first."""
+    from regrasp_tamp.assets.library import get_asset
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    graph = search.turn_graph(target)
+    faces = search._faces[target]
+    vertices_O = np.asarray(get_asset(scene.object(target).asset).mesh.vertices)
+    for X_WO in faces:  # every face pose rests on the table top
+        assert abs((vertices_O @ X_WO[:3, :3].T + X_WO[:3, 3])[:, 2].min() - scene.X_WT[2, 3]) < 1e-6
+    start = search.resting_face(target, root.poses[target])
+    assert search.turning and graph.goal_ok.any() and not graph.goal_ok[start]
+    reachable = search.reachable_faces(root, target, valid_picks=True)
+    next_faces = graph.next_faces(reachable, search.config.turn_views)
+    assert next_faces and all(graph.to_goal[k] < graph.to_goal[start] for k in next_faces)
+    assert search.placements_needed(root) == 1 + graph.to_goal[next_faces[0]]
+    views = search.views(root, target, on_table=True)
+    R_next = faces[next_faces[0]][:3, :3]
+    assert any(np.allclose(V[:3, :3], R_next) for V in views)
+    # A placement on the nearer face comes before one on the start face, whatever the scores.
+    X_next = root.poses[target].copy()
+    X_next[:3, :3] = R_next
+    ranked = search.faces_to_goal(root, target, [Placement(target, TABLE, root.poses[target], 0.9),
+                                                 Placement(target, TABLE, X_next, 0.5)])
+    assert ranked[1] < ranked[0]
+
+
+def test_the_search_does_not_steer_when_no_face_leads_to_a_goal(teaser_path):
+    """The teaser's spoon has no face on the table where the target grasp passes: its goal is on the
+    mug, so the search ranks by steps alone."""
+    scene, search, root = _search(teaser_path)
+    graph = search.turn_graph(scene.target_object)
+    assert not graph.goal_ok.any() and not search.turning
+    assert search.faces_to_goal(root, scene.target_object, []) == []
