@@ -9,7 +9,9 @@ dropped, with its subtree, and the search goes on).
 
 Search: `best_first` (default) pops nodes by the number of pick-and-place steps so far, the
 target's moves first at each depth, so the first plan found has the fewest steps the streams
-allow; `dfs` is the paper's depth-first search.
+allow; where the target must be turned onto another resting face first, the key adds the
+placements the faces of its model say are still needed (`turnover.TurnOverSteering`). `dfs` is
+the paper's depth-first search.
 """
 
 from __future__ import annotations
@@ -222,6 +224,10 @@ class _Search(TurnOverSteering):
         (`TurnGraph.next_faces`; a turn-over may take more than one placement)."""
         X_now = self.world_pose(node, mover)
         grasps = self.constraining_grasps(node, mover)
+        if grasps and self.turning and on_table:
+            turned = [self._faces[mover][k][:3, :3] for k in self.next_faces(node, mover)]
+            if turned:  # shown on the faces nearer the goal only (its own face gets it no nearer)
+                return [_with_rotation(X_now, R_WO) for R_WO in turned]
         orientations = []
         for grasp in grasps:
             X_OG = self.X_OG(grasp)
@@ -230,15 +236,8 @@ class _Search(TurnOverSteering):
                 orientations += [R for R in self.resting_orientations(mover)
                                  if (R @ X_OG[:3, 2])[2] < -self.config.min_approach_down]
         if grasps and self.turning:
-            graph = self.turn_graph(mover)
-            for k in graph.next_faces(self.reachable_faces(node, mover, valid_picks=True), self.config.turn_views):
-                orientations.append(self._faces[mover][k][:3, :3])
-        views = [X_now]
-        for R_WO in orientations:
-            X = X_now.copy()
-            X[:3, :3] = R_WO
-            views.append(X)
-        return views
+            orientations += [self._faces[mover][k][:3, :3] for k in self.next_faces(node, mover)]
+        return [X_now] + [_with_rotation(X_now, R_WO) for R_WO in orientations]
 
     def resting_orientations(self, name: str) -> list[np.ndarray]:
         """R_WO of the `resting_views` most probable resting orientations of the hull of `name`'s cloud."""
@@ -469,6 +468,12 @@ def _distinct(placements: list[Placement], limit: int, min_shift_m: float = 0.01
     return kept
 
 
+def _with_rotation(X: np.ndarray, R: np.ndarray) -> np.ndarray:
+    out = X.copy()
+    out[:3, :3] = R
+    return out
+
+
 def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
 
@@ -538,8 +543,9 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     yielded: dict[tuple[int, bool], int] = {}
 
     def push(node: Node, target_only: bool) -> None:
-        """Best-first key: steps so far + estimated placements still needed + the sibling penalty (moving
-        another object first counts half a step more); ties go to the newest node."""
+        """Best-first key: steps so far (moving another object first counts half a step more); when
+        the search is `turning`, plus the placements still needed (`placements_needed`) and the
+        sibling penalty, ties to the newest node; else ties to the oldest."""
         if config.search == "dfs":
             key, tie = -node.depth - (0.5 if target_only else 0.0), next(counter)
         elif search.turning:

@@ -2,9 +2,11 @@
 
 A top-down pick-and-place turns the object with the hand, so it changes the object's resting
 face only between faces where one grasp approaches from above in both (the classic regrasp graph
-of placements and grasps, Tournassoud, Lozano-Perez and Mazer 1987). The planner uses this graph
-to choose the orientations it shows the placement sampler and to estimate how many placements a
-node still needs; IK, collisions and physics still decide every real edge. Also the two turns
+of placements and grasps, Tournassoud, Lozano-Perez and Mazer 1987). The faces are those of the
+object's model (the one the collision checker uses); the placements themselves still come from
+the sampler and the partial clouds. The planner (`TurnOverSteering`) uses this graph to choose
+the orientations it shows the placement sampler, to rank placements and to estimate how many
+placements a node still needs; IK, collisions and physics still decide every real edge. Also the two turns
 the planner shows the sampler: about the vertical (`yaw_turns`) and to a grasp from above
 (`approach_down`).
 """
@@ -93,7 +95,8 @@ class TurnOverSteering:
     def init_turn_overs(self) -> None:
         self._turn_graphs: dict[str, TurnGraph] = {}
         self._faces: dict[str, list[np.ndarray]] = {}
-        self._reachable: dict[tuple[int, str, bool], np.ndarray] = {}
+        self._reachable: dict[tuple[int, str], np.ndarray] = {}
+        self._needed: dict[int, float] = {}
         self._goal_screens: dict[int, bool] = {}
         self._turning: bool | None = None
 
@@ -153,11 +156,10 @@ class TurnOverSteering:
                 out[k] = self.checker.screen_grasp(name, grasps[k], X) is None
         return out
 
-    def reachable_faces(self, node: Node, mover: str, valid_picks: bool = False) -> np.ndarray:
-        """The mover's resting faces one placement can bring it to from this node (bool per face):
-        with the held grasp if it is in the hand, else with a grasp that passes the screen where it
-        is (`valid_picks`: that is a valid `pick` there, the full check)."""
-        key = (node.id, mover, valid_picks)
+    def reachable_faces(self, node: Node, mover: str) -> np.ndarray:
+        """The mover's resting faces one placement may bring it to from this node (bool per face):
+        with the held grasp if it is in the hand, else with a grasp that passes the screen where it is."""
+        key = (node.id, mover)
         if key not in self._reachable:
             graph = self.turn_graph(mover)
             if node.held == mover:
@@ -166,27 +168,54 @@ class TurnOverSteering:
                     self._reachable[key] = np.array([self.screens_on_face(mover, X, [node.held_grasp])[0]
                                                      for X in self._faces[mover]], bool)
             else:
-                ids = {id(g): k for k, g in enumerate(self.near_com_grasps(mover))}
                 usable = np.zeros(graph.grasp_ok.shape[1], bool)
-                picks = self.pick_grasps(node, mover)
-                usable[[ids[id(g)] for k, g in enumerate(picks)
-                        if id(g) in ids and (not valid_picks or self.pick(node, mover, k))]] = True
+                usable[[j for _, j in self._pick_columns(node, mover)]] = True
                 self._reachable[key] = graph.reachable(usable)
         return self._reachable[key]
 
+    def _pick_columns(self, node: Node, mover: str) -> list[tuple[int, int]]:
+        """(k, j): the k-th of the node's `pick_grasps` of `mover` is column j of its `TurnGraph`."""
+        columns = {id(g): j for j, g in enumerate(self.near_com_grasps(mover))}
+        return [(k, columns[id(g)]) for k, g in enumerate(self.pick_grasps(node, mover)) if id(g) in columns]
+
+    def next_faces(self, node: Node, mover: str) -> list[int]:
+        """Up to `turn_views` faces, the fewest placements from a goal face, that one placement can
+        bring the mover to from this node: with the held grasp, or with a grasp that is a valid
+        `pick` here (full checks only for the grasps that link the faces tried, nearest the goal
+        first). Records the placements the node still needs for `placements_needed`."""
+        graph = self.turn_graph(mover)
+        reachable = self.reachable_faces(node, mover)
+        if node.held != mover:
+            columns = self._pick_columns(node, mover)
+            for level in np.unique(graph.to_goal[reachable & np.isfinite(graph.to_goal)]):
+                faces = [f for f in np.flatnonzero(reachable & (graph.to_goal == level))
+                         if any(graph.grasp_ok[f, j] and self.pick(node, mover, k) for k, j in columns)]
+                if faces:
+                    reachable = np.zeros_like(reachable)
+                    reachable[faces] = True
+                    break
+            else:
+                reachable = np.zeros_like(reachable)
+        if mover == self.target:
+            self._needed[node.id] = graph.placements_needed(False, reachable)
+        return graph.next_faces(reachable, self.config.turn_views)
+
     def placements_needed(self, node: Node) -> float:
         """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
-        at most `max_depth`."""
+        at most `max_depth`: 0 where the target grasp passes its screen, else from the faces the
+        node's `next_faces` found, or (before) from those its screened grasps may reach."""
         graph = self.turn_graph(self.target)
         if node.id not in self._goal_screens:
             with self.timer.time("edges"):
                 self.set_world(node, hand_empty=True)
                 self._goal_screens[node.id] = node.held != self.target and self.checker.screen_grasp(
                     self.target, self.scene.target_grasp, node.poses[self.target]) is None
-        goal_now = self._goal_screens[node.id]
-        checked = (node.id, self.target, True) in self._reachable  # the node's views have run the full picks
-        return min(graph.placements_needed(goal_now, self.reachable_faces(node, self.target, checked)),
-                   float(self.config.max_depth))
+        if self._goal_screens[node.id]:
+            return 0.0
+        needed = self._needed.get(node.id)
+        if needed is None:
+            needed = graph.placements_needed(False, self.reachable_faces(node, self.target))
+        return min(needed, float(self.config.max_depth))
 
     def resting_face(self, name: str, X_WO: np.ndarray, max_tilt_deg: float = 20.0) -> int | None:
         """The index of `name`'s face (in its `TurnGraph`) it rests on at X_WO: the face whose up

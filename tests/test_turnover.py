@@ -82,9 +82,9 @@ def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
         assert abs((vertices_O @ X_WO[:3, :3].T + X_WO[:3, 3])[:, 2].min() - scene.X_WT[2, 3]) < 1e-6
     start = search.resting_face(target, root.poses[target])
     assert search.turning and graph.goal_ok.any() and not graph.goal_ok[start]
-    reachable = search.reachable_faces(root, target, valid_picks=True)
-    next_faces = graph.next_faces(reachable, search.config.turn_views)
+    next_faces = search.next_faces(root, target)
     assert next_faces and all(graph.to_goal[k] < graph.to_goal[start] for k in next_faces)
+    assert all(search.reachable_faces(root, target)[next_faces])
     assert search.placements_needed(root) == 1 + graph.to_goal[next_faces[0]]
     views = search.views(root, target, on_table=True)
     R_next = faces[next_faces[0]][:3, :3]
