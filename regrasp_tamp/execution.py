@@ -6,8 +6,9 @@ with point-contact fallback) inside a diagram with
   payload on `tool0`) tracks the planned joint trajectories (q, v and the reference acceleration
   of a shape-preserving cubic through the planned knots), its torques saturated at the UR5's
   effort limits;
-- the gripper: `GripperController`, a PD on the finger opening whose force is clamped to the
-  fingers' effort limit (40 N, sdf/gripper.sdf) and a PD that keeps the fingers centred on G.
+- the gripper: `GripperController`, a PD on the finger opening whose force is clamped to the grip
+  force (`grip_force_n`, 100 N a finger, under the fingers' effort limit of 235 N in sdf/gripper.sdf)
+  and a PD that keeps the fingers centred on G.
   Where the plan has the hand closed on the object, the fingers are commanded `squeeze_m` past the
   grasp width, so the object is held by the force-limited squeeze and friction alone (nothing is
   welded or attached).
@@ -54,11 +55,12 @@ class ExecutionConfig:
     contact_model: str = "hydroelastic_with_fallback"
     arm_kp: float = 400.0  # 1/s^2: the inverse dynamics scales the PD by the arm's mass matrix
     arm_kd: float = 40.0  # 1/s
-    finger_kp: float = 2000.0  # N/m, per finger
+    finger_kp: float = 5000.0  # N/m, per finger
     finger_kd: float = 10.0  # N s/m
     centring_kp: float = 2000.0  # N/m, on the offset of the fingers' midpoint from G
     centring_kd: float = 10.0
-    squeeze_m: float = 0.02  # per finger: the closed hand is commanded this far past the contact
+    squeeze_m: float = 0.025  # per finger: the closed hand is commanded this far past the contact (saturates the PD)
+    grip_force_n: float = 100.0  # per finger, the force limit of the closing PD (40 N let hammers turn in the fingers)
     settle_s: float = 0.3  # the arm holds its start while the gripper takes a held object's weight
     monitor_dt_s: float = 0.02  # how often poses are checked during a step
     hold_tol_m: float = 0.02  # slip of the object in G that counts as "out of the hand"
@@ -294,8 +296,8 @@ def build_execution_diagram(plan: Plan, scene: Scene, config: ExecutionConfig,
 
     joints = [plant.GetJointByName(j, station.gripper) for j in GRIPPER_JOINTS]
     assert [j.position_start() for j in joints] == sorted(j.position_start() for j in joints)
-    force_limit = min(plant.get_joint_actuator(i).effort_limit()
-                      for i in plant.GetJointActuatorIndices(station.gripper))
+    force_limit = min([config.grip_force_n] + [plant.get_joint_actuator(i).effort_limit()
+                                               for i in plant.GetJointActuatorIndices(station.gripper)])
     gripper = builder.AddNamedSystem("gripper_controller", GripperController(config, force_limit))
     opening_reference = builder.AddNamedSystem(
         "opening_reference", TrajectorySource(timeline.opening, output_derivative_order=1))

@@ -15,7 +15,10 @@
 5. Ranking (heuristic, each term in [0, 1]): score = 0.3 friction-cone margin + 0.3 top-down
    approach + 0.1 closeness of the grasp centre to the cloud centroid (a proxy for the centre of
    mass) + 0.3 support clearance: how far the open gripper stays above the cloud's lowest point,
-   which is where a resting object meets its support (1 if above it, 0 if 2 cm or more below).
+   which is where a resting object meets its support (1 if above it, 0 if 2 cm or more below)
+   + 0.3 pad coverage: the area of the object's faces at the contacts that the finger pads cover
+   (1 from 3 cm^2). A pinch on the top edge of a handle, a few millimetres of pad on the object,
+   holds no torque about the closing axis and lets a heavy head turn the object in the fingers.
    Pairs are ranked before the approaches by margin, centrality and height above that point.
 
 Scene-level validity (reachability, collisions with everything else) is `operations.py`'s job.
@@ -35,6 +38,7 @@ from regrasp_tamp.scene import Grasp, default_cameras
 
 NUM_APPROACH_DIRECTIONS = 36
 SUPPORT_CLEARANCE_SCALE_M = 0.02
+PAD_COVERAGE_SCALE_M2 = 3e-4
 
 
 @dataclass(frozen=True)
@@ -249,6 +253,24 @@ def _cloud_blocks_gripper(points_O: np.ndarray, centre_O: np.ndarray, x_O: np.nd
     return np.any(palm | pads, axis=0)
 
 
+def pad_coverage(points_O: np.ndarray, normals_O: np.ndarray, centre_O: np.ndarray, x_O: np.ndarray,
+                 d_O: np.ndarray, width: float, spacing_m: float, config: GraspSynthesisConfig) -> np.ndarray:
+    """For each approach d (k, 3): the area (m^2) of the object's faces at the contacts that a finger
+    pad covers, estimated as (face points inside the pad's footprint) x `spacing_m`^2 (the cloud's
+    median point spacing) on the better-seen side. Face points lie within `contact_tolerance_m` of a contact
+    plane with their normal in the friction cone about the closing axis (not the faces beside an edge)."""
+    g = config.gripper
+    local = points_O - centre_O
+    facing = np.abs(normals_O @ x_O) >= np.cos(np.arctan(config.friction_coefficient))
+    local = local[facing & (np.abs(np.abs(local @ x_O) - width / 2) <= config.contact_tolerance_m)]
+    y = local @ np.cross(d_O, x_O).T  # (M, k)
+    z = local @ d_O.T
+    inside = (np.abs(y) <= g.finger_width_m / 2) & (z >= g.finger_z_range_m[0]) & (z <= g.finger_z_range_m[1])
+    positive = (local @ x_O > 0)[:, None]
+    count = np.maximum((inside & positive).sum(axis=0), (inside & ~positive).sum(axis=0))
+    return count * spacing_m ** 2
+
+
 def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, points_in_world: bool = True,
                       viewpoints_W: np.ndarray | None = None,
                       config: GraspSynthesisConfig | None = None) -> GraspSynthesis:
@@ -271,6 +293,7 @@ def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, poi
     floor = float(np.min(points_O @ -down_O))  # height (along up) of the cloud's lowest point
     corners_G = config.gripper.corners_G(config.gripper.max_opening_m)
     extent = max(float(np.linalg.norm(points_O.max(0) - points_O.min(0))), 1e-6)
+    spacing = _median_spacing(points_O)
     candidates, rejected = [], 0
     for k, pair in enumerate(pairs):
         x = (pair.q_O - pair.p_O) / pair.width
@@ -280,13 +303,16 @@ def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, poi
         directions = approach_directions(pair.p_O, pair.q_O, config.num_approach_directions, down_O)
         blocked = _cloud_blocks_gripper(points_O, centre, x, directions, pair.width, config)
         rejected += int(blocked.sum())
-        for a in np.flatnonzero(~blocked):
+        free = np.flatnonzero(~blocked)
+        coverage = pad_coverage(points_O, normals_O, centre, x, directions[free], pair.width, spacing, config)
+        s_pads = np.clip(coverage / PAD_COVERAGE_SCALE_M2, 0.0, 1.0)
+        for a, s_pad in zip(free, s_pads):
             d = directions[a]
             R_OG = np.stack([x, np.cross(d, x), d], axis=1)
             lowest = float(np.min((corners_G @ R_OG.T + centre) @ -down_O)) - floor
             s_support = float(np.clip(1.0 + lowest / SUPPORT_CLEARANCE_SCALE_M, 0.0, 1.0))
             s_top = 0.5 * (1.0 + d @ down_O)
-            score = 0.3 * s_fc + 0.3 * s_top + 0.1 * s_centre + 0.3 * s_support
+            score = 0.3 * s_fc + 0.3 * s_top + 0.1 * s_centre + 0.3 * s_support + 0.3 * s_pad
             candidates.append(GraspCandidate(Grasp(pair.p_O, pair.q_O, d), float(score), pair.cone_margin_rad,
                                              k, int(a)))
     candidates.sort(key=lambda c: -c.score)

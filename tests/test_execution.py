@@ -11,7 +11,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from regrasp_tamp.execution import Execution, execute
+from regrasp_tamp.execution import Execution, ExecutionConfig, GripperController, execute
 from regrasp_tamp.placement import HeuristicSampler
 from regrasp_tamp.plan import Plan, Trajectory
 from regrasp_tamp.planner import solve_regrasp
@@ -125,6 +125,19 @@ def test_pick_lifts_the_spoon_by_friction_and_reaches_the_target_grasp(box_pick,
     assert execution.grasp_position_error_m < 0.003 and execution.grasp_angle_error_deg < 3.0
     html = export_html(meshcat, tmp_path / "execution.html")
     assert html.stat().st_size > 100_000
+
+
+@pytest.mark.parametrize("grip_force_n", [100.0, 40.0])
+def test_the_closed_hand_squeezes_with_the_grip_force(grip_force_n):
+    """Fingers commanded past the contact push (inward, negative opening force) with the grip force,
+    not more; centred fingers push alike."""
+    config = ExecutionConfig(grip_force_n=grip_force_n)
+    controller = GripperController(config, force_limit_n=min(grip_force_n, 235.0))
+    context = controller.CreateDefaultContext()
+    width = 0.02
+    controller.command_input_port().FixValue(context, [width - 2 * config.squeeze_m, 0.0])
+    controller.state_input_port().FixValue(context, [width / 2, width / 2, 0.0, 0.0])
+    np.testing.assert_allclose(controller.get_output_port().Eval(context), [-grip_force_n, -grip_force_n])
 
 
 def test_pick_without_closing_fails_naming_the_object(box_pick):

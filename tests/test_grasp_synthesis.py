@@ -15,6 +15,7 @@ from regrasp_tamp.grasp_synthesis import (
     approach_directions,
     friction_cone_margin,
     is_force_closure,
+    pad_coverage,
     synthesize_grasps,
 )
 from regrasp_tamp.grasping import X_OG_from_grasp
@@ -120,6 +121,26 @@ def test_synthesis_from_the_partial_cloud_finds_handle_grasps(spoon_cloud):
     # the same cloud given in the object frame gives the same grasps
     again = synthesize_grasps((cloud_W - X_WO[:3, 3]) @ X_WO[:3, :3], X_WO, points_in_world=False, config=config)
     np.testing.assert_allclose(again.candidates[0].grasp.p_Op, best.p_Op, atol=1e-9)
+
+
+def test_pads_cover_more_of_a_handle_the_deeper_they_reach_and_the_ranking_prefers_it():
+    """A 24 x 18 mm handle on the table (z = 0), seen from above and both sides: the pads of a grasp at
+    its top edge cover a few millimetres of the side faces; lower down they cover more, and the best
+    ranked grasp is pinched below mid-height (without the pad term, 5 mm under the top edge)."""
+    handle = trimesh.creation.box([0.2, 0.024, 0.018])
+    handle.apply_translation([0.0, 0.0, 0.009])
+    points, faces = trimesh.sample.sample_surface_even(handle, 3000, seed=0)
+    normals = handle.face_normals[faces]
+    seen = normals[:, 2] > -0.5
+    points, normals = points[seen], normals[seen]
+    config = GraspSynthesisConfig()
+    across, down = np.array([0.0, 1.0, 0.0]), np.array([[0.0, 0.0, -1.0]])
+    coverage = [pad_coverage(points, normals, np.array([0.0, 0.0, z]), across, down, 0.024, 0.002, config)[0]
+                for z in (0.017, 0.013, 0.010, 0.007)]
+    assert np.all(np.diff(coverage) > 0) and coverage[-1] > 2.0 * coverage[0]
+    best = synthesize_grasps(points, np.eye(4), viewpoints_W=np.array([[0.3, 0.3, 0.5], [0.3, -0.3, 0.5]]),
+                             config=config).candidates[0].grasp
+    assert 0.5 * (best.p_Op + best.p_Oq)[2] < 0.009
 
 
 @pytest.fixture(scope="module")
