@@ -37,14 +37,16 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.planning import BodyShapeDescription, SceneGraphCollisionChecker
 from scipy.spatial import ConvexHull
 
-from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.assets.library import asset_sdf, get_asset
 from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
+from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.robot import ARM_JOINTS, ur5_dh_forward_kinematics
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.station import GRIPPER_JOINTS, Station, StationConfig, build_station
 
 Arrangement = Mapping[str, np.ndarray]  # scene object name -> X_WO (4x4)
 PLANNING_STATION_CONFIG = StationConfig(time_step=0.0, cameras=False)
+PROBE_PARKED_P_WO = np.array([0.0, 0.0, -20.0])  # the probe's objects absent from an arrangement
 PARKED_P_WO = np.array([0.0, 0.0, -10.0])  # where a held (or hidden) object's own body waits
 HELD_GROUP = "held_object"
 HELD_MAX_HULLS = 4
@@ -214,6 +216,9 @@ class CollisionWorld:
     def arrangement(self) -> dict[str, np.ndarray]:
         """Current X_WO of every object in the scene (not held, hidden or parked after leaving the hand)."""
         return {name: self.object_pose(name) for name in self.object_instances if name not in self._parked_names}
+
+    def object_asset(self, name: str) -> str:
+        return self._object_assets[name]
 
     def object_pose(self, name: str) -> np.ndarray:
         s = self._object_start[name]
@@ -471,3 +476,51 @@ class CollisionWorld:
                     reach = min(reach, int(np.searchsorted(pair, pair[k] + d, side="left")))
             k = max(reach, k + 1)
         return None
+
+
+class GripperProbe:
+    """The open gripper alone, as a free body, among the scene's table and objects (a Drake
+    SceneGraph of the same shapes the collision checker uses): does it meet any of them with G at
+    X_WG? The gripper's shape is the same in every arm configuration (and when G is flipped), so
+    a grasp whose gripper collides can be rejected without IK."""
+
+    def __init__(self, scene: Scene, opening_m: float):
+        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+        from pydrake.planning import RobotDiagramBuilder
+
+        builder = RobotDiagramBuilder(time_step=0.0)
+        plant, parser = builder.plant(), builder.parser()
+        parser.SetAutoRenaming(True)
+        gripper = parser.AddModels(str(SDF_DIR / "gripper.sdf"))[0]
+        table = parser.AddModels(str(SDF_DIR / "table.sdf"))[0]
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table_top", table), RigidTransform(scene.X_WT))
+        models = {o.name: (parser.AddModels(str(asset_sdf(get_asset(o.asset))))[0], o.asset) for o in scene.objects}
+        plant.Finalize()
+        self._diagram = builder.Build()
+        self._plant = plant
+        self._bodies = {name: plant.GetBodyByName(asset, model) for name, (model, asset) in models.items()}
+        environment = GeometrySet()
+        for body in [plant.GetBodyByName("table_top", table), *self._bodies.values()]:
+            environment.Add(plant.GetCollisionGeometriesForBody(body))
+        self._diagram.scene_graph().collision_filter_manager().Apply(
+            CollisionFilterDeclaration().ExcludeWithin(environment))  # only the gripper's contacts count
+        self._context = self._diagram.CreateDefaultContext()
+        self._plant_context = plant.GetMyContextFromRoot(self._context)
+        self._scene_graph_context = self._diagram.scene_graph().GetMyContextFromRoot(self._context)
+        for joint in GRIPPER_JOINTS:
+            plant.GetJointByName(joint, gripper).set_translation(self._plant_context, 0.5 * opening_m)
+        self._base = plant.GetBodyByName("gripper_base", gripper)
+        X_BG = plant.GetFrameByName("grasp_frame", gripper).GetFixedPoseInBodyFrame().GetAsMatrix4()
+        self._X_GB = np.linalg.inv(X_BG)
+
+    def collides(self, X_WG: np.ndarray, arrangement: Mapping[str, np.ndarray]) -> bool:
+        """Does the gripper with G at X_WG meet the table or an object of `arrangement` (name -> X_WO;
+        the others are away)?"""
+        plant, context = self._plant, self._plant_context
+        plant.SetFreeBodyPose(context, self._base, RigidTransform(X_WG @ self._X_GB))
+        for name, body in self._bodies.items():
+            X_WO = arrangement.get(name)
+            plant.SetFreeBodyPose(context, body, RigidTransform(PROBE_PARKED_P_WO) if X_WO is None
+                                  else RigidTransform(np.asarray(X_WO, float)))
+        query = self._diagram.scene_graph().get_query_output_port().Eval(self._scene_graph_context)
+        return query.HasCollisions()

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, HeldObject
+from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, GripperProbe, HeldObject
 from regrasp_tamp.grasp_synthesis import GraspCandidate, GripperGeometry
 from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
 from regrasp_tamp.kinematics import ArmIK, IkFailure, IkResult
@@ -140,6 +140,7 @@ class OperationChecker:
         self.config = config or OperationConfig()
         self._corners_G = GripperGeometry().corners_G(self.config.approach_opening_m)
         self._table = self._table_slab()
+        self._probe: GripperProbe | None = None
 
     def _table_slab(self) -> tuple[np.ndarray, np.ndarray] | None:
         """(lower, upper) corners of the table's box in W (axis-aligned tables only), or None."""
@@ -164,6 +165,13 @@ class OperationChecker:
         corners = self._corners_G @ X_WG[:3, :3].T + X_WG[:3, 3]
         lower, upper = self._table
         return bool(np.any(np.all((corners > lower) & (corners < upper), axis=1)))
+
+    def gripper_collides(self, X_WG: np.ndarray, arrangement: dict[str, np.ndarray]) -> bool:
+        """Does the open gripper alone, with G at X_WG, meet the table or an object of `arrangement`?
+        (`GripperProbe`, built on first use; no IK.)"""
+        if self._probe is None:
+            self._probe = GripperProbe(self.world.scene, self.config.approach_opening_m)
+        return self._probe.collides(X_WG, arrangement)
 
     # ---- helpers ---------------------------------------------------------------------------
 
@@ -266,6 +274,8 @@ class OperationChecker:
         X_WG = X_WO @ X_OG_from_grasp(grasp)
         if self.gripper_in_table(X_WG):  # the flipped pose has the same corners
             return OperationFailure.GRASP_IN_COLLISION
+        if self.gripper_collides(X_WG, {**world.arrangement(), name: X_WO}):  # and the same shape
+            return OperationFailure.GRASP_IN_COLLISION
         X_flip = X_WO @ X_OG_from_grasp(_swapped(grasp))
         solutions = np.concatenate([self.ik.analytic_solutions(X_WG), self.ik.analytic_solutions(X_flip)])
         if not len(solutions):
@@ -274,8 +284,8 @@ class OperationChecker:
             world.set_held(None)
             world.set_arrangement({name: X_WO})
             world.set_gripper_opening(cfg.approach_opening_m)
-            free = world.are_collision_free(solutions)
-        return None if free.any() else OperationFailure.GRASP_IN_COLLISION
+            free = any(world.is_collision_free(q) for q in solutions)  # most pass with the first
+        return None if free else OperationFailure.GRASP_IN_COLLISION
 
     def valid_grasps(self, name: str, candidates: list[GraspCandidate] | tuple[GraspCandidate, ...], *,
                      max_valid: int = 10, max_checked: int | None = None, q_ref: np.ndarray | None = None,

@@ -170,6 +170,35 @@ def test_grasp_whose_gripper_would_hit_the_table_is_rejected(checker):
     assert not checker.check_grasp("spoon", below).success
 
 
+def test_gripper_probe_rejects_only_grasps_the_collision_checker_rejects(checker, monkeypatch):
+    """The open gripper alone (`GripperProbe`, no IK) in collision means no arm configuration
+    reaching the grasp is free: over the spoon's handle grasps at 36 approaches, with the spoon where
+    it lies and moved onto the box and into the bowl, every probe rejection is a rejection of the
+    full screen (closed-form IK + Drake's checker on every solution), and the probe rejects some."""
+    world = checker.world
+    full_screen = OperationChecker(world)
+    monkeypatch.setattr(full_screen, "gripper_collides", lambda X_WG, arrangement: False)
+    X_start = world.object_pose("spoon")
+    poses = [X_start]
+    for other in ("box", "bowl"):
+        X = X_start.copy()
+        X[:3, 3] = world.object_pose(other)[:3, 3] + [0.0, 0.0, 0.04]
+        poses.append(X)
+    probed = agreed = 0
+    for X_WO in poses:
+        for x in (0.03, 0.06, 0.08):
+            p, _, q, _ = handle_contacts(x)
+            for d in approach_directions(p, q, 36):
+                grasp = Grasp(p, q, d)
+                X_WG = X_WO @ X_OG_from_grasp(grasp)
+                if checker.gripper_in_table(X_WG):
+                    continue
+                if checker.gripper_collides(X_WG, {**world.arrangement(), "spoon": X_WO}):
+                    probed += 1
+                    agreed += full_screen.screen_grasp("spoon", grasp, X_WO) is not None
+    assert probed > 20 and agreed == probed
+
+
 def yaw_pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:
     X = np.eye(4)
     X[:2, :2] = [[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]
