@@ -28,11 +28,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, GripperProbe, HeldObject
 from regrasp_tamp.grasp_synthesis import GraspCandidate, GripperGeometry
 from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
 from regrasp_tamp.kinematics import ArmIK, IkFailure, IkResult
-from regrasp_tamp.scene import Grasp
+from regrasp_tamp.scene import Grasp, Scene
+
+TARGET_GRASP_SURFACE_TOL_M = 0.006  # a target grasp's contacts may lie this far from the target's mesh
 
 
 class OperationFailure(enum.Enum):
@@ -119,6 +122,24 @@ def _translate(X: np.ndarray, d: np.ndarray) -> np.ndarray:
     out = X.copy()
     out[:3, 3] += d
     return out
+
+
+def target_grasp_infeasibility(scene: Scene) -> str | None:
+    """Why the scene's target grasp can never be achieved by this gripper, or None: its contact
+    points wider apart than the open gripper (less the finger clearance), or off the target's surface."""
+    import trimesh
+
+    grasp = scene.target_grasp
+    limit = GRIPPER_MAX_OPENING_M - 2 * OperationConfig().finger_clearance_m
+    if grasp.width > limit:
+        return (f"target grasp infeasible for the gripper: its contact points are {grasp.width * 1000:.1f} mm "
+                f"apart, the gripper opens to {limit * 1000:.0f} mm")
+    mesh = get_asset(scene.object(scene.target_object).asset).mesh
+    _, distance, _ = trimesh.proximity.closest_point(mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
+    if distance.max() > TARGET_GRASP_SURFACE_TOL_M:
+        return (f"target grasp infeasible: a contact point lies {distance.max() * 1000:.1f} mm from the surface of "
+                f"'{scene.target_object}'")
+    return None
 
 
 def _swapped(grasp: Grasp) -> Grasp:

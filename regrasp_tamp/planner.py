@@ -29,14 +29,12 @@ from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
-from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
+from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
-
-TARGET_GRASP_SURFACE_TOL_M = 0.006
 
 
 @dataclass(frozen=True)
@@ -478,26 +476,6 @@ def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
 
 
-def _check_target(scene: Scene) -> str | None:
-    """Why the target grasp can never be achieved by this gripper, or None."""
-    from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
-    from regrasp_tamp.operations import OperationConfig
-
-    grasp = scene.target_grasp
-    limit = GRIPPER_MAX_OPENING_M - 2 * OperationConfig().finger_clearance_m
-    if grasp.width > limit:
-        return (f"target grasp infeasible for the gripper: its contact points are {grasp.width * 1000:.1f} mm "
-                f"apart, the gripper opens to {limit * 1000:.0f} mm")
-    mesh = get_asset(scene.object(scene.target_object).asset).mesh
-    import trimesh
-
-    _, distance, _ = trimesh.proximity.closest_point(mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
-    if distance.max() > TARGET_GRASP_SURFACE_TOL_M:
-        return (f"target grasp infeasible: a contact point lies {distance.max() * 1000:.1f} mm from the surface of "
-                f"'{scene.target_object}'")
-    return None
-
-
 def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed: int = 0,
                   config: PlannerConfig | None = None, clouds_W: dict[str, np.ndarray] | None = None) -> Plan:
     """Plan pick-and-place steps that end with the scene's target held in the target grasp.
@@ -523,7 +501,7 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     held = scene.held_object
     if held is not None and held.name == scene.target_object and grasps_match(held.grasp, scene.target_grasp):
         return result(True, reason="the target is already held in the target grasp")
-    reason = _check_target(scene)
+    reason = target_grasp_infeasibility(scene)
     if reason:
         return result(False, reason=reason)
     if sampler is None:
