@@ -15,7 +15,7 @@ from regrasp_tamp.placement.networks import (
     classifier_input,
     matching_loss,
 )
-from regrasp_tamp.placement.pointnet2 import ball_query, farthest_point_sample
+from regrasp_tamp.placement.pointnet2 import ball_query, farthest_point_sample, fold_batch_norms
 from regrasp_tamp.placement.sampler import MODELS_DIR, input_turns
 
 SMALL_PROPOSAL = ProposalConfig(num_points=128, centroids=(32, 8))
@@ -57,6 +57,31 @@ def test_network_shapes():
     assert xyz.shape == (3, 128, 3) and mask.shape == (3, 128, 1) and mask[:, :64].all() and not mask[:, 64:].any()
     out = clf(xyz, mask)
     assert out["stable"].shape == (3,) and out["contact"].shape == (3,) and out["offsets"].shape == (3, 128, 3)
+
+
+def test_folding_batch_norms_keeps_both_networks_outputs():
+    """Batch norms folded into their linear layers (the sampler's inference networks) give the
+    same outputs in eval mode, with running statistics that are not the identity."""
+    torch.manual_seed(0)
+    gen, clf = ProposalNet(SMALL_PROPOSAL), StabilityClassifier(SMALL_CLASSIFIER)
+    for net in (gen, clf):
+        for norm in (m for m in net.modules() if isinstance(m, torch.nn.BatchNorm1d)):
+            norm.running_mean.uniform_(-0.5, 0.5)
+            norm.running_var.uniform_(0.5, 2.0)
+            norm.weight.data.uniform_(0.5, 1.5)
+            norm.bias.data.uniform_(-0.2, 0.2)
+        net.eval()
+    obj, sup, noise = torch.randn(2, 128, 3) * 0.05, torch.randn(2, 128, 3) * 0.1, torch.randn(2, 4, 3)
+    xyz, mask = classifier_input(torch.randn(2, 64, 3) * 0.05, torch.randn(2, 64, 3) * 0.1,
+                                 torch.eye(4).expand(2, 4, 4))
+    with torch.no_grad():
+        before = gen(obj, sup, noise), clf(xyz, mask)
+        fold_batch_norms(gen), fold_batch_norms(clf)
+        after = gen(obj, sup, noise), clf(xyz, mask)
+    assert not any(isinstance(m, torch.nn.BatchNorm1d) for net in (gen, clf) for m in net.modules())
+    assert torch.allclose(before[0], after[0], atol=1e-5)
+    for key in ("stable", "contact", "offsets"):
+        assert torch.allclose(before[1][key], after[1][key], atol=1e-4)
 
 
 def test_matching_loss_is_zero_for_identical_sets_and_positive_otherwise():

@@ -61,6 +61,26 @@ class _PointBatchNorm(nn.BatchNorm1d):
         return super().forward(x.reshape(-1, shape[-1])).reshape(shape)
 
 
+@torch.no_grad()
+def fold_batch_norms(module: nn.Module) -> nn.Module:
+    """Fold every batch norm that follows a linear layer in a `nn.Sequential` into that layer, for
+    inference (the same function of the input in eval mode, one pass fewer over the features);
+    in place, returns `module` in eval mode."""
+    module.eval()
+    for seq in [m for m in module.modules() if isinstance(m, nn.Sequential)]:
+        for i in range(len(seq) - 1):
+            linear, norm = seq[i], seq[i + 1]
+            if not (isinstance(linear, nn.Linear) and isinstance(norm, nn.BatchNorm1d)):
+                continue
+            scale = norm.weight / torch.sqrt(norm.running_var + norm.eps)
+            bias = linear.bias if linear.bias is not None else torch.zeros_like(norm.running_mean)
+            fused = nn.Linear(linear.in_features, linear.out_features)
+            fused.weight.copy_(linear.weight * scale.unsqueeze(1))
+            fused.bias.copy_((bias - norm.running_mean) * scale + norm.bias)
+            seq[i], seq[i + 1] = fused, nn.Identity()
+    return module
+
+
 class SetAbstraction(nn.Module):
     """Sample centroids, group neighbours at one or more radii, apply a PointNet per group, max-pool.
 

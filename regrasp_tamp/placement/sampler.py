@@ -20,6 +20,7 @@ import torch
 from regrasp_tamp.placement.cem import CEMConfig, cem_refine
 from regrasp_tamp.placement.geometry import axis_angle_to_matrix, cloud_centre, resample, transform_points, translation
 from regrasp_tamp.placement.networks import ProposalNet, StabilityClassifier, classifier_input
+from regrasp_tamp.placement.pointnet2 import fold_batch_norms
 
 MIN_OBJECT_POINTS = 32
 MIN_SUPPORT_POINTS = 64
@@ -104,7 +105,7 @@ class PlacementSampler:
                 raise FileNotFoundError(f"{directory / name} is missing: train it with `regrasp train`")
         proposal, _ = load_model(directory / "proposal.pt")
         classifier, _ = load_model(directory / "classifier.pt")
-        return cls(proposal, classifier, cem)
+        return cls(fold_batch_norms(proposal), fold_batch_norms(classifier), cem)
 
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
         return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns)
