@@ -103,6 +103,25 @@ def observe_objects(station, context, config: PerceptionConfig | None = None,
     return segmented_point_clouds(render_cameras(station, context), station.body_to_object(), config, rng)
 
 
+def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None) -> tuple[dict, dict]:
+    """Each object's pose X_WO in the scene (held ones: in the hand) and its partial cloud in W
+    (`clouds_W` if given, else rendered from the scene's cameras); a ValueError if the cameras
+    see too little of an object to plan with."""
+    from regrasp_tamp.station import build_station
+
+    station = build_station(scene)
+    context = station.diagram.CreateDefaultContext()
+    plant_context = station.plant.GetMyContextFromRoot(context)
+    observed = {name: station.plant.EvalBodyPoseInWorld(plant_context, station.object_body(name)).GetAsMatrix4()
+                for name in station.objects}
+    if clouds_W is None:
+        clouds_W = observe_objects(station, context)
+    empty = [name for name, c in clouds_W.items() if len(c) < 32]
+    if empty:
+        raise ValueError(f"scene '{scene.name}': the cameras see too little of {empty} to plan with")
+    return observed, clouds_W
+
+
 def check_point_cloud(points: np.ndarray, what: str = "point cloud", min_points: int = 1) -> np.ndarray:
     """Return `points` as a float (N, 3) array or raise ValueError saying what is wrong."""
     points = np.asarray(points, dtype=float)

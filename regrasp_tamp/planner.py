@@ -20,7 +20,7 @@ import heapq
 import itertools
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -30,6 +30,7 @@ from regrasp_tamp.contact import settle
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
+from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
@@ -46,6 +47,7 @@ class PlannerConfig:
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
     max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
+    fallback_com_offset_m: float | None = 0.05  # if the streams run dry, search again with picks this close
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
@@ -509,15 +511,46 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
 
         sampler = make_sampler("learned")
     with timer.time("perception"):
-        observed, clouds_W = _observe(scene, clouds_W)
-    search = _Search(scene, sampler, config, seed, deadline, timer, clouds_W, observed)
-    poses = {name: X for name, X in observed.items() if held is None or name != held.name}
+        observed, clouds_W = observe_scene(scene, clouds_W)
+    graphs, failures = [], 0
+    for attempt in _attempts(config):
+        search = _Search(scene, sampler, attempt, seed, deadline, timer, clouds_W, observed)
+        steps, failed = _best_first(search, held)
+        graphs.append(_graph(search))
+        failures += failed
+        if steps is not None:
+            return result(True, steps, graph=_sum_graphs(graphs))
+        if time.perf_counter() >= deadline:
+            break
+    graph = _sum_graphs(graphs)
+    if time.perf_counter() >= deadline:
+        why = f"no plan found within the time limit of {time_limit:.0f} s"
+    else:
+        why = (f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements "
+               "reaches the target grasp")
+    if failures:
+        why += f" ({failures} candidate plans failed: a placement unstable in Drake, or no arm motion)"
+    return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)
+
+
+def _attempts(config: PlannerConfig) -> list[PlannerConfig]:
+    """The configurations searched in turn while the streams run dry: `config`, then with picks as
+    far as `fallback_com_offset_m` from the centre of mass."""
+    wider = config.fallback_com_offset_m
+    if wider is None or wider <= config.max_com_offset_m:
+        return [config]
+    return [config, replace(config, max_com_offset_m=wider)]
+
+
+def _best_first(search: _Search, held) -> tuple[list[Step] | None, int]:
+    """Search one graph from the scene's state until a plan, the deadline or dry streams: (the plan's
+    steps or None, the candidate plans that failed in motion planning or Drake)."""
+    config = search.config
+    poses = {name: X for name, X in search.placements.observed.items() if held is None or name != held.name}
     root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
                            {name: TABLE for name in poses})
-
     counter = itertools.count()
     frontier: list = []
-
     yielded: dict[tuple[int, bool], int] = {}
 
     def push(node: Node, target_only: bool) -> None:
@@ -545,11 +578,11 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
     if root_goal is not None:
         steps = search.realise(root, root_goal)
         if steps is not None:
-            return result(True, steps, graph=_graph(search))
+            return steps, 0
     enqueue(root)
     failures = 0
-    while frontier and time.perf_counter() < deadline:
-        with timer.time("search"):
+    while frontier and time.perf_counter() < search.deadline:
+        with search.timer.time("search"):
             _, _, node_id, target_only = heapq.heappop(frontier)
             node = search.nodes[node_id]
         if not search.is_alive(node):
@@ -564,18 +597,10 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         if goal_op is not None:
             steps = search.realise(child, goal_op)
             if steps is not None:
-                return result(True, steps, graph=_graph(search))
+                return steps, failures
             failures += 1
         enqueue(child)
-    graph = _graph(search)
-    if time.perf_counter() >= deadline:
-        why = f"no plan found within the time limit of {time_limit:.0f} s"
-    else:
-        why = (f"the streams ran dry: no reachable sequence of up to {config.max_depth} placements "
-               "reaches the target grasp")
-    if failures:
-        why += f" ({failures} candidate plans failed: a placement unstable in Drake, or no arm motion)"
-    return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)
+    return None, failures
 
 
 def _graph(search: _Search) -> dict:
@@ -583,22 +608,9 @@ def _graph(search: _Search) -> dict:
             "placement_queries": search.placements.calls, "dropped_edges": len(search.dead)}
 
 
-def _observe(scene: Scene, clouds_W: dict | None) -> tuple[dict, dict]:
-    """Each object's pose X_WO in the scene (held ones: in the hand) and its partial cloud in W."""
-    from regrasp_tamp.perception import observe_objects
-    from regrasp_tamp.station import build_station
-
-    station = build_station(scene)
-    context = station.diagram.CreateDefaultContext()
-    plant_context = station.plant.GetMyContextFromRoot(context)
-    observed = {name: station.plant.EvalBodyPoseInWorld(plant_context, station.object_body(name)).GetAsMatrix4()
-                for name in station.objects}
-    if clouds_W is None:
-        clouds_W = observe_objects(station, context)
-    empty = [name for name, c in clouds_W.items() if len(c) < 32]
-    if empty:
-        raise ValueError(f"scene '{scene.name}': the cameras see too little of {empty} to plan with")
-    return observed, clouds_W
+def _sum_graphs(graphs: list[dict]) -> dict:
+    """The sizes of the graphs searched, added up, and how many were searched."""
+    return {**{k: sum(g[k] for g in graphs) for k in graphs[0]}, "searches": len(graphs)}
 
 
 __all__ = ["Edge", "PlannerConfig", "solve_regrasp"]

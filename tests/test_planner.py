@@ -160,12 +160,13 @@ def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
     """At the start of a benchmark scene, the target's picks screened where it lies serve a small move
     on the table; a pose out of the arm's reach has no pick, and nothing is checked in full for it."""
     from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.perception import observe_scene
     from regrasp_tamp.plan import Placement
-    from regrasp_tamp.planner import PlannerConfig, _observe, _Search
+    from regrasp_tamp.planner import PlannerConfig, _Search
     from regrasp_tamp.streams import StageTimer
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_15.yaml")
-    observed, clouds = _observe(scene, None)
+    observed, clouds = observe_scene(scene)
     search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
                      observed)
     root = search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
@@ -185,3 +186,25 @@ def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
     pick, place = search.make_edge(root, target, Placement(target, TABLE, moved, 1.0))
     assert pick.success and place.success
     assert any(grasps_match(pick.grasp, g) for g in search.pick_grasps(root, target))
+
+
+def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
+    """bench_26: no pick of the hammer within 3 cm of its centre of mass leads to a placement (the
+    steel head, 2.6 cm tall, puts the fingers into the table near it), so the streams run dry;
+    by default the planner then searches again with picks up to 5 cm away and plans with one."""
+    from pathlib import Path
+
+    from regrasp_tamp.grasping import axis_distance
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.planner import PlannerConfig
+
+    scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
+    sampler = make_sampler("learned")
+    dry = solve_regrasp(scene, sampler=sampler, time_limit=60, config=PlannerConfig(fallback_com_offset_m=None))
+    assert not dry.success and "ran dry" in dry.reason and dry.graph["searches"] == 1
+    plan = solve_regrasp(scene, sampler=sampler, time_limit=60)
+    assert plan.success, plan.reason
+    assert plan.graph["searches"] == 2
+    p_OScm = get_asset(scene.object(scene.target_object).asset).p_OScm
+    offsets = [axis_distance(s.grasp, p_OScm) for s in plan.steps if s.kind == "pick" and s.object_name == "target"]
+    assert max(offsets) > PlannerConfig().max_com_offset_m

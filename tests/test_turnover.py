@@ -48,14 +48,15 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
 def _search(scene_path):
     import time
 
+    from regrasp_tamp.perception import observe_scene
     from regrasp_tamp.placement import HeuristicSampler
     from regrasp_tamp.plan import TABLE
-    from regrasp_tamp.planner import PlannerConfig, _observe, _Search
+    from regrasp_tamp.planner import PlannerConfig, _Search
     from regrasp_tamp.scene import Scene
     from regrasp_tamp.streams import StageTimer
 
     scene = Scene.from_yaml(scene_path)
-    observed, clouds = _observe(scene, None)
+    observed, clouds = observe_scene(scene)
     search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
                      observed)
     held = scene.held_object
