@@ -46,3 +46,16 @@ def axis_distance(grasp: Grasp, p_O: np.ndarray) -> float:
     u = (grasp.p_Oq - grasp.p_Op) / max(grasp.width, 1e-9)
     r = np.asarray(p_O, float) - grasp.p_Op
     return float(np.linalg.norm(r - (r @ u) * u))
+
+
+def closes_on(mesh, grasp: Grasp, margin_m: float = 0.002) -> bool:
+    """Does the finger axis of `grasp` (object frame O) meet the object's surface `mesh` (trimesh, in O)
+    between its contact points, within `margin_m` beyond each? A grasp synthesised from a partial
+    cloud can sit on points that are not the object's (noise, a support's points at its edge):
+    then the fingers close on nothing."""
+    axis = grasp.p_Oq - grasp.p_Op
+    width = float(np.linalg.norm(axis))
+    axis = axis / width
+    start = grasp.p_Op - margin_m * axis
+    hits, _, _ = mesh.ray.intersects_location([start], [axis])
+    return bool(len(hits)) and bool(np.any((hits - start) @ axis <= width + 2 * margin_m))

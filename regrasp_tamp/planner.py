@@ -27,7 +27,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
-from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, grasps_match
+from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
 from regrasp_tamp.perception import observe_scene
@@ -347,11 +347,12 @@ class _Search(TurnOverSteering):
 
     def near_com_grasps(self, name: str) -> list[Grasp]:
         """`name`'s grasp candidates near its centre of mass, best first (farther out, gravity's lever
-        arm turns the object in the fingers)."""
+        arm turns the object in the fingers), whose fingers close on its model (`closes_on`)."""
         if name not in self._near_com:
-            p_OScm = get_asset(self.assets[name]).p_OScm
+            asset = get_asset(self.assets[name])
             self._near_com[name] = [c.grasp for c in self.grasps.candidates(name)
-                                    if axis_distance(c.grasp, p_OScm) <= self.config.max_com_offset_m]
+                                    if axis_distance(c.grasp, asset.p_OScm) <= self.config.max_com_offset_m
+                                    and closes_on(asset.mesh, c.grasp)]
         return self._near_com[name]
 
     def X_OG(self, grasp: Grasp) -> np.ndarray:
