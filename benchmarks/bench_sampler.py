@@ -1,6 +1,6 @@
 """Time one `PlacementSampler.sample()` call (128 proposals + classification + CEM) on test clouds.
 
-    .venv/bin/python benchmarks/bench_sampler.py [--pairs 8] [--repeats 3]
+    .venv/bin/python benchmarks/bench_sampler.py [--pairs 8] [--repeats 3] [--threads 1]
 """
 
 from __future__ import annotations
@@ -24,12 +24,13 @@ def main() -> None:
     parser.add_argument("--data", default="data/test")
     parser.add_argument("--pairs", type=int, default=8)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--threads", type=int, default=1, help="torch threads in sample()")
     args = parser.parse_args()
     dataset = PlacementDataset(args.data)
     pairs = [k for k in dataset.pairs if not k.endswith(GROUND)][:: max(1, len(dataset.pairs) // args.pairs)]
     pairs = pairs[: args.pairs]
     for name, cem in (("default CEM", CEMConfig()), ("no CEM", CEMConfig(iterations=0))):
-        sampler = PlacementSampler.load(cem=cem)
+        sampler = PlacementSampler.load(cem=cem, threads=args.threads)
         times, stages = [], []
         for key in pairs:
             obj, sup = key.split("__")

@@ -135,8 +135,9 @@ class StabilityClassifier(nn.Module):
         return out
 
     @torch.no_grad()
-    def score(self, xyz: torch.Tensor, mask: torch.Tensor, batch: int = 128) -> torch.Tensor:
-        """Stability probabilities (B,), in chunks; call in eval mode."""
+    def score(self, xyz: torch.Tensor, mask: torch.Tensor, batch: int = 32) -> torch.Tensor:
+        """Stability probabilities (B,), in chunks; call in eval mode. Chunks of 32 keep the grouped
+        features in cache: 128 is ~20 % slower on this CPU."""
         return torch.cat([torch.sigmoid(self(xyz[i:i + batch], mask[i:i + batch], offsets=False)["stable"])
                           for i in range(0, len(xyz), batch)])
 

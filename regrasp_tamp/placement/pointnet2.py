@@ -17,10 +17,13 @@ def farthest_point_sample(xyz: torch.Tensor, num_samples: int) -> torch.Tensor:
     distance = torch.full((B, N), float("inf"), device=xyz.device)
     farthest = torch.zeros(B, dtype=torch.long, device=xyz.device)
     batch = torch.arange(B, device=xyz.device)
+    # Contiguous coordinate planes: a sum over a length-3 last axis is ~3x slower on a CPU.
+    x, y, z = (c.contiguous() for c in xyz.unbind(-1))
     for i in range(num_samples):
         indices[:, i] = farthest
-        centroid = xyz[batch, farthest].unsqueeze(1)
-        distance = torch.minimum(distance, ((xyz - centroid) ** 2).sum(-1))
+        c = xyz[batch, farthest]
+        d2 = (x - c[:, 0:1]) ** 2 + (y - c[:, 1:2]) ** 2 + (z - c[:, 2:3]) ** 2
+        distance = torch.minimum(distance, d2)
         farthest = distance.argmax(-1)
     return indices
 
@@ -98,7 +101,7 @@ class SetAbstraction(nn.Module):
             grouped = xyz.unsqueeze(1)
             if features is not None:
                 grouped = torch.cat([grouped, features.unsqueeze(1)], dim=-1)
-            return xyz.new_zeros(xyz.shape[0], 1, 3), self.mlps[0](grouped).max(dim=2).values
+            return xyz.new_zeros(xyz.shape[0], 1, 3), self.mlps[0](grouped).amax(dim=2)
         centres = gather(xyz, farthest_point_sample(xyz, self.num_centroids))
         outputs = []
         for radius, k, mlp in zip(self.radii, self.neighbours, self.mlps):
@@ -106,7 +109,7 @@ class SetAbstraction(nn.Module):
             grouped = gather(xyz, idx) - centres.unsqueeze(2)
             if features is not None:
                 grouped = torch.cat([grouped, gather(features, idx)], dim=-1)
-            outputs.append(mlp(grouped).max(dim=2).values)
+            outputs.append(mlp(grouped).amax(dim=2))
         return centres, torch.cat(outputs, dim=-1)
 
 

@@ -95,7 +95,8 @@ class PlacementSampler:
         self.input_turns = input_turns
 
     @classmethod
-    def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None) -> PlacementSampler:
+    def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None,
+             threads: int = 1) -> PlacementSampler:
         """The shipped weights (`models/proposal.pt`, `models/classifier.pt`)."""
         from regrasp_tamp.placement.train import load_model
 
@@ -105,7 +106,7 @@ class PlacementSampler:
                 raise FileNotFoundError(f"{directory / name} is missing: train it with `regrasp train`")
         proposal, _ = load_model(directory / "proposal.pt")
         classifier, _ = load_model(directory / "classifier.pt")
-        return cls(fold_batch_norms(proposal), fold_batch_norms(classifier), cem)
+        return cls(fold_batch_norms(proposal), fold_batch_norms(classifier), cem, threads)
 
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
         return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns)
