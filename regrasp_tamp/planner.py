@@ -50,6 +50,7 @@ class PlannerConfig:
     fallback_com_offset_m: float | None = 0.05  # if the streams run dry, search again with picks this close
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
+    support_yaws: int = 1  # and one on another object at this many (the turns overhang it differently)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
     certify_placements: bool = True  # physics-check each placement before its edge is built (`certified`)
     max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
@@ -261,7 +262,7 @@ class _Search(TurnOverSteering):
                 X0 = placement.X_WO
                 others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
-                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1):
+                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else self.config.support_yaws):
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
