@@ -8,6 +8,7 @@ scene's `X_WB`.
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -61,7 +62,7 @@ def _convert_mesh(source: Path, target: Path) -> None:
     loaded = trimesh.load(source, force="scene")
     mesh = loaded.to_mesh() if isinstance(loaded, trimesh.Scene) else loaded
     target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = target.with_suffix(".tmp.obj")
+    tmp = target.with_suffix(f".{os.getpid()}.tmp.obj")  # per process: two may fill the cache at once
     mesh.export(tmp, file_type="obj", include_normals=True, include_texture=False)
     tmp.replace(target)
 
@@ -94,7 +95,7 @@ def ur5_model() -> RobotModel:
         text,
     )
     out_dir.mkdir(parents=True, exist_ok=True)
-    tmp = urdf_path.with_suffix(".tmp")
+    tmp = urdf_path.with_suffix(f".{os.getpid()}.tmp")
     tmp.write_text(text)
     tmp.replace(urdf_path)
     return RobotModel(urdf_path, mesh_dir)

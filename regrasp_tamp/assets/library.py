@@ -8,6 +8,7 @@ canonical resting pose, z = 0 at its lowest point, so `X_WO` with z = 0 stands i
 from __future__ import annotations
 
 import functools
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -135,7 +136,7 @@ def get_asset(name: str) -> Asset:
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp = path.with_suffix(f"{path.suffix}.{os.getpid()}.tmp")  # per process: caches fill concurrently
     tmp.write_text(text)
     tmp.replace(path)
 
