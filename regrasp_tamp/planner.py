@@ -27,6 +27,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
+from regrasp_tamp.goal_steering import GoalSteering
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
@@ -50,7 +51,6 @@ class PlannerConfig:
     fallback_com_offset_m: float | None = 0.05  # if the streams run dry, search again with picks this close
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
-    support_yaws: int = 1  # and one on another object at this many (the turns overhang it differently)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
     certify_placements: bool = True  # physics-check each placement before its edge is built (`certified`)
     max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
@@ -64,6 +64,7 @@ class PlannerConfig:
     turn_yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
+    support_goals: int = 4  # goals looked for on each support when no placement suits the target grasp; 0: off
     motion_time_limit_s: float = 5.0
 
 
@@ -77,7 +78,7 @@ class Edge:
     place: PlaceOperation
 
 
-class _Search(TurnOverSteering):
+class _Search(TurnOverSteering, GoalSteering):
     """One planning query's graph, streams and bookkeeping."""
 
     def __init__(self, scene: Scene, sampler, config: PlannerConfig, seed: int, deadline: float,
@@ -103,6 +104,7 @@ class _Search(TurnOverSteering):
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
         self.init_turn_overs()
+        self.init_goal_steering()
 
     # ---- nodes ------------------------------------------------------------------------------
 
@@ -185,15 +187,17 @@ class _Search(TurnOverSteering):
                 sampled = [p for X_view in views[support.startswith(TABLE)]
                            for p in self.sampled(mover, X_view, support, cloud_or_xy)]
                 taken = 0
-                for placement in self.candidates(node, mover, sampled):
+                candidates = self.candidates(node, mover, sampled)
+                if mover == self.target:
+                    candidates = self.goals_on(node, support) + candidates
+                for ranked in candidates:
                     if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
                         break
-                    if not self.graspable_at(node, mover, placement.X_WO):
+                    if not self.graspable_at(node, mover, ranked.X_WO):
                         continue
-                    if self.config.certify_placements:
-                        placement = self.certified(node, placement)
-                        if placement is None:
-                            continue
+                    placement = self.certified(node, ranked) if self.config.certify_placements else ranked
+                    if placement is None:
+                        continue
                     taken += 1
                     edge = self.make_edge(node, mover, placement)
                     if edge is None:
@@ -205,6 +209,8 @@ class _Search(TurnOverSteering):
                     with self.timer.time("nodes"):
                         child = self.add_node(poses, node.id, node.depth + 1, supports=supports)
                     self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
+                    if mover == self.target:
+                        self.record_bridge(child, ranked, placement)
                     yield child
 
     def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
@@ -238,6 +244,8 @@ class _Search(TurnOverSteering):
                                  if (R @ X_OG[:3, 2])[2] < -self.config.min_approach_down]
         if grasps and self.turning:
             orientations += [self._faces[mover][k][:3, :3] for k in self.next_faces(node, mover)]
+        if mover == self.target and on_table:
+            orientations += self.bridge_orientations(node, X_now)
         return [X_now] + [_with_rotation(X_now, R_WO) for R_WO in orientations]
 
     def resting_orientations(self, name: str) -> list[np.ndarray]:
@@ -251,7 +259,9 @@ class _Search(TurnOverSteering):
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
         about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
-        first), then by how far the target's resting face is from a goal face, then by score."""
+        first), then (for the target, when no resting face leads to a goal) by whether a grasp that puts
+        it down at a goal on a support can take it there (`GoalSteering`), then by how far the
+        target's resting face is from a goal face, then by score."""
         with self.timer.time("nodes"):
             asset = self.assets[mover]
             r_mover = self.radius[mover]
@@ -262,7 +272,7 @@ class _Search(TurnOverSteering):
                 X0 = placement.X_WO
                 others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
-                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else self.config.support_yaws):
+                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1):
                     X = settle(asset, X, others, table_z)
                     if X is not None:
                         out.append(Placement(mover, placement.support, X, placement.score))
@@ -273,7 +283,11 @@ class _Search(TurnOverSteering):
             self.set_world(node, hand_empty=True)
             fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
         to_goal = self.faces_to_goal(node, mover, out)
-        order = sorted(range(len(out)), key=lambda k: (*fails[k], to_goal[k], -out[k].score))
+        bridges = [False] * len(out)
+        if mover == self.target and self.steers_to_supports():
+            self.support_goals()
+            bridges = self.bridges_to_goal(node, out)
+        order = sorted(range(len(out)), key=lambda k: (*fails[k], not bridges[k], to_goal[k], -out[k].score))
         return [out[k] for k in order]
 
     def certified(self, node: Node, placement: Placement) -> Placement | None:
@@ -342,6 +356,9 @@ class _Search(TurnOverSteering):
                     usable = self.from_above(X_WO, [self.X_OG(g) for g in grasps])
                     turning = [k for k in np.flatnonzero(usable & np.isfinite(progress)) if k >= len(order)]
                     order += sorted(turning, key=lambda k: progress[k])[: self.config.turn_grasps]
+                if mover == self.target and self._bridges:  # and those that can put it down at a goal
+                    bridges, taken = {id(g) for g in self._bridges}, set(order)
+                    order += [k for k in range(len(grasps)) if k not in taken and id(grasps[k]) in bridges]
                 self._pick_grasps[key] = [grasps[k] for k in order
                                           if self.checker.screen_grasp(mover, grasps[k], X_WO) is None]
         return self._pick_grasps[key]
@@ -565,8 +582,10 @@ def _best_first(search: _Search, held) -> tuple[list[Step] | None, int]:
             key = (node.depth + (0.0 if target_only else 0.5) + search.placements_needed(node)
                    + config.sibling_penalty * yielded.get((node.id, target_only), 0))
             tie = -next(counter)
-        else:
-            key, tie = node.depth + (0.0 if target_only else 0.5), next(counter)
+        else:  # with goals on supports known, plus the target placements still needed, ties to the newest
+            needed = search.goal_placements_needed(node)
+            key = node.depth + (0.0 if target_only else 0.5) + needed
+            tie = -next(counter) if needed else next(counter)
         heapq.heappush(frontier, (key, tie, node.id, target_only))
 
     generators: dict[tuple[int, bool], Iterator[Node]] = {}

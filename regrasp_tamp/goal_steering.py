@@ -1,0 +1,151 @@
+"""The part of the planner's search that steers the target towards goals on supports.
+
+Where the target grasp works only with the target on a support (a spatula in a bowl, a knife
+across a mug), the goal placement is rarely one placement away: the grasp that puts the target
+there must also pick it where it lies. The search finds such goals once, at the start's
+arrangement (the sampler's placements on each support, certified, where the target grasp is a
+valid operation), collects the *bridge grasps* that can put the target down at one of them, and
+then ranks the target's placements elsewhere by whether a bridge grasp can take it there, and
+offers the goals themselves first whenever the target may be placed on their support.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from regrasp_tamp.plan import TABLE, Node, Placement
+from regrasp_tamp.scene import Grasp
+from regrasp_tamp.turnover import approach_down
+
+
+class GoalSteering:
+    """Mixed into the search, which provides `scene`, `config`, `nodes`, `checker`, `timer`,
+    `target`, `set_world`, `supports_for`, `views`, `sampled`, `candidates`, `certified`,
+    `goal_operation`, `near_com_grasps`, `from_above` and `X_OG`."""
+
+    def init_goal_steering(self) -> None:
+        self._goals: list[Placement] | None = None
+        self._bridges: list[Grasp] = []
+        self._bridge_ok: dict[Placement, bool] = {}  # a bridge grasp passes its screen there
+        self._bridged: set[int] = set()  # nodes whose target a bridge grasp can take to a goal
+
+    def steers_to_supports(self) -> bool:
+        """Only where no resting face on the table leads to a goal (`turning` is False)."""
+        return self.config.support_goals > 0 and not self.turning
+
+    def support_goals(self) -> list[Placement]:
+        """Certified placements of the target on the other objects where they start, from which the
+        target grasp is a valid grasping operation there (computed once, at the start's arrangement)."""
+        if self._goals is not None:
+            return self._goals
+        self._goals = []
+        root = self.nodes[0]
+        target, limit = self.target, self.config.support_goals
+        views = self.views(root, target, on_table=False)
+        for support, cloud in self.supports_for(root, target):
+            if support.startswith(TABLE):
+                continue
+            sampled = [p for X_view in views for p in self.sampled(target, X_view, support, cloud)]
+            found, certified = 0, 0
+            for placement in self._screened_for_target_grasp(root, self.candidates(root, target, sampled)):
+                if found >= limit or certified >= 3 * limit:
+                    break
+                placement = self.certified(root, placement)
+                if placement is None:
+                    continue
+                certified += 1
+                if self.goal_operation(self._with_target_at(root, placement)) is not None:
+                    self._goals.append(placement)
+                    found += 1
+        self._bridges = self._bridge_grasps(root, self._goals)
+        return self._goals
+
+    def _screened_for_target_grasp(self, node: Node, placements: list[Placement]) -> list[Placement]:
+        with self.timer.time("edges"):
+            self.set_world(node, hand_empty=True)
+            return [p for p in placements
+                    if self.checker.screen_grasp(self.target, self.scene.target_grasp, p.X_WO) is None]
+
+    def _with_target_at(self, node: Node, placement: Placement) -> Node:
+        """A node (not in the graph) like `node` with the hand empty and the target at `placement`."""
+        poses = dict(node.poses)
+        poses[self.target] = placement.X_WO
+        return Node(-1, poses, node.id, node.depth + 1, supports={**node.supports, self.target: placement.support})
+
+    def _bridge_grasps(self, root: Node, goals: list[Placement]) -> list[Grasp]:
+        """The best `turn_grasps` of the target's near-centre-of-mass grasps that pass the cheap
+        screen at one of `goals`."""
+        grasps = self.near_com_grasps(self.target)
+        usable = np.zeros(len(grasps), bool)
+        with self.timer.time("grasps"):
+            for goal in goals:
+                self.set_world(self._with_target_at(root, goal), hand_empty=True)
+                for k in np.flatnonzero(~usable):
+                    usable[k] = self.checker.screen_grasp(self.target, grasps[k], goal.X_WO) is None
+        return [g for g, ok in zip(grasps, usable) if ok][: self.config.turn_grasps]
+
+    def bridges_to_goal(self, node: Node, placements: list[Placement]) -> list[bool]:
+        """Per placement of the target: can a bridge grasp take it there (its screen passes)? All
+        False until `support_goals` has run (it runs when no placement suits the target grasp)."""
+        if not self._bridges:
+            return [False] * len(placements)
+        X_OGs = [self.X_OG(g) for g in self._bridges]
+        out = []
+        with self.timer.time("edges"):
+            self.set_world(node, hand_empty=True)
+            for p in placements:
+                above = np.flatnonzero(self.from_above(p.X_WO, X_OGs))
+                out.append(any(self.checker.screen_grasp(self.target, self._bridges[k], p.X_WO) is None
+                               for k in above))
+                self._bridge_ok[p] = out[-1]
+        return out
+
+    def record_bridge(self, child: Node, ranked: Placement, placement: Placement) -> None:
+        """Note whether a bridge grasp can take the target from `child`, made by `placement` (where
+        physics put `ranked`, ranked as one by `bridges_to_goal`)."""
+        if self._bridge_ok.get(ranked) and self.bridges_to_goal(child, [placement])[0]:
+            self._bridged.add(child.id)
+
+    def goal_placements_needed(self, node: Node) -> float:
+        """Placements of the target still needed before the target grasp, as the best-first key
+        counts them once goals on supports are known: 1 from a node whose target a bridge grasp can
+        take to one, else 2; 0 (no estimate) while none is known."""
+        if not self._bridges:
+            return 0.0
+        return 1.0 if node.id in self._bridged else 2.0
+
+    def bridge_orientations(self, node: Node, X_now: np.ndarray, limit: int = 2) -> list[np.ndarray]:
+        """R_WO to show the target in on the table, for a placement from which a bridge grasp can take
+        it to a goal: for the `limit` pairs of a grasp that can put it down from here (the held
+        grasp, or a screened pick) and a bridge grasp with the closest approach axes (within 60
+        deg), the target turned so that their mean axis points down (looks for the goals first)."""
+        if not self.steers_to_supports():
+            return []
+        self.support_goals()
+        if not self._bridges:
+            return []
+        here = [node.held_grasp] if node.held == self.target else self.pick_grasps(node, self.target)
+        a_here = np.array([self.X_OG(g)[:3, 2] for g in here]).reshape(-1, 3)
+        a_bridge = np.array([self.X_OG(g)[:3, 2] for g in self._bridges])
+        cosines = a_here @ a_bridge.T
+        out = []
+        for flat in np.argsort(-cosines, axis=None)[:limit]:
+            i, j = np.unravel_index(flat, cosines.shape)
+            if cosines[i, j] < 0.5:
+                break
+            X_OA = np.eye(4)
+            X_OA[:3, 2] = (a_here[i] + a_bridge[j]) / np.linalg.norm(a_here[i] + a_bridge[j])
+            out.append(approach_down(X_now, X_OA)[:3, :3])
+        return out
+
+    def goals_on(self, node: Node, support: str) -> list[Placement]:
+        """The `support_goals` on `support`, where it still stands as it did at the start."""
+        if self._goals is None or support.startswith(TABLE):
+            return []
+        X_now, X_start = node.poses.get(support), self.nodes[0].poses.get(support)
+        if X_now is None or X_start is None or not np.allclose(X_now, X_start, atol=1e-6):
+            return []
+        return [g for g in self._goals if g.support == support]
+
+
+__all__ = ["GoalSteering"]
