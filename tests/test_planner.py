@@ -208,3 +208,54 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
     p_OScm = get_asset(scene.object(scene.target_object).asset).p_OScm
     offsets = [axis_distance(s.grasp, p_OScm) for s in plan.steps if s.kind == "pick" and s.object_name == "target"]
     assert max(offsets) > PlannerConfig().max_com_offset_m
+
+
+def test_goals_on_supports_and_the_grasps_that_lead_to_them():
+    """bench_02: the screwdriver's target grasp works only with it on a mug, and no resting face on
+    the table leads to a goal. The search finds goals on the mugs once (certified placements where
+    the target grasp is a valid operation), the bridge grasps that pass their screen at one of them,
+    offers the goals while their mug stands where it started, and counts the placements still
+    needed in the best-first key. A scene steered over resting faces (bench_25) is left alone."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.plan import Node
+    from regrasp_tamp.planner import PlannerConfig, _Search
+    from regrasp_tamp.streams import StageTimer
+
+    sampler = make_sampler("learned")
+
+    def start(name):
+        scene = Scene.from_yaml(BENCH_SCENES_DIR / f"{name}.yaml")
+        observed, clouds = observe_scene(scene)
+        search = _Search(scene, sampler, PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds, observed)
+        return search, search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+
+    search, root = start("bench_02")
+    target = search.target
+    assert search.steers_to_supports()
+    goals = search.support_goals()
+    assert goals and all(g.support.startswith("mug") for g in goals)
+    for goal in goals:
+        assert search.goal_operation(search._with_target_at(root, goal)) is not None
+    assert search._bridges
+    for grasp in search._bridges:
+        ok = []
+        for goal in goals:
+            search.set_world(search._with_target_at(root, goal), hand_empty=True)
+            ok.append(search.checker.screen_grasp(target, grasp, goal.X_WO) is None)
+        assert any(ok)
+    support = goals[0].support
+    assert search.goals_on(root, support)
+    moved = dict(root.poses)
+    moved[support] = moved[support].copy()
+    moved[support][0, 3] += 0.05
+    assert not search.goals_on(Node(-1, moved, root.id, 1, supports=root.supports), support)
+    assert search.goal_placements_needed(root) == 2.0
+    assert search.bridge_orientations(root, observed_pose := root.poses[target])
+    assert all(np.allclose(R.T @ R, np.eye(3), atol=1e-9) for R in search.bridge_orientations(root, observed_pose))
+
+    turning, turning_root = start("bench_25")
+    assert turning.turning and not turning.steers_to_supports()
+    assert turning.bridge_orientations(turning_root, turning_root.poses[turning.target]) == []
+    assert turning._goals is None and turning.goal_placements_needed(turning_root) == 0.0
