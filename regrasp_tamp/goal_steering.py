@@ -20,8 +20,8 @@ from regrasp_tamp.turnover import approach_down
 
 class GoalSteering:
     """Mixed into the search, which provides `scene`, `config`, `nodes`, `checker`, `timer`,
-    `target`, `set_world`, `supports_for`, `views`, `sampled`, `candidates`, `certified`,
-    `goal_operation`, `near_com_grasps`, `from_above` and `X_OG`."""
+    `target`, `turning`, `set_world`, `supports_for`, `views`, `sampled`, `candidates`,
+    `certified`, `goal_operation`, `near_com_grasps`, `pick_grasps`, `from_above` and `X_OG`."""
 
     def init_goal_steering(self) -> None:
         self._goals: list[Placement] | None = None
@@ -86,7 +86,7 @@ class GoalSteering:
 
     def bridges_to_goal(self, node: Node, placements: list[Placement]) -> list[bool]:
         """Per placement of the target: can a bridge grasp take it there (its screen passes)? All
-        False until `support_goals` has run (it runs when no placement suits the target grasp)."""
+        False until `support_goals` has found some (it runs once the search steers to supports)."""
         if not self._bridges:
             return [False] * len(placements)
         X_OGs = [self.X_OG(g) for g in self._bridges]

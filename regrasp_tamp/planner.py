@@ -64,7 +64,7 @@ class PlannerConfig:
     turn_yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
-    support_goals: int = 4  # goals looked for on each support when no placement suits the target grasp; 0: off
+    support_goals: int = 4  # goals sought on each support where no face leads to a goal (`GoalSteering`); 0: off
     motion_time_limit_s: float = 5.0
 
 

@@ -252,8 +252,8 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     moved[support][0, 3] += 0.05
     assert not search.goals_on(Node(-1, moved, root.id, 1, supports=root.supports), support)
     assert search.goal_placements_needed(root) == 2.0
-    assert search.bridge_orientations(root, observed_pose := root.poses[target])
-    assert all(np.allclose(R.T @ R, np.eye(3), atol=1e-9) for R in search.bridge_orientations(root, observed_pose))
+    orientations = search.bridge_orientations(root, root.poses[target])
+    assert orientations and all(np.allclose(R.T @ R, np.eye(3), atol=1e-9) for R in orientations)
 
     turning, turning_root = start("bench_25")
     assert turning.turning and not turning.steers_to_supports()
