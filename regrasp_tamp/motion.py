@@ -8,8 +8,7 @@ state for the call. Steps:
    joint in [-pi, pi], the shoulder lift in [-pi, 0]) and be collision-free.
 2. OMPL RRT-Connect in that box, the Drake checker as state validity test, motions checked every
    `validity_resolution_rad` (L2 in joint space); then OMPL's `PathSimplifier` (shortcutting,
-   vertex reduction, B-spline smoothing, all collision-checked). A path that still winds (joint
-   travel over `max_detour_ratio` times the straight line) is planned again, the shortest kept.
+   vertex reduction, B-spline smoothing, all collision-checked).
 3. Timing: a C2 cubic spline through the waypoints (arc length as path parameter, at rest at both
    ends; continuous second derivatives keep the accelerations continuous between Toppra's grid
    points) is timed by Drake's `Toppra` within the joint velocity limit (the UR5 manual's pi rad/s)
@@ -65,8 +64,6 @@ class MotionFailure(enum.Enum):
 class MotionConfig:
     planning_time_s: float = 5.0
     simplify_time_s: float = 0.2
-    max_detour_ratio: float = 1.5  # a path whose joint travel exceeds this x the straight line (+0.5 rad) ...
-    max_detour_tries: int = 4  # ... is planned again, up to this many paths in all, the shortest kept
     validity_resolution_rad: float = 0.05  # OMPL's motion checks; attempt k uses this / 4^(k - 1)
     recheck_step_m: float = DEFAULT_STEP_M
     velocity_limit_rad_s: float = JOINT_VELOCITY_LIMIT_RAD_S
@@ -237,31 +234,14 @@ def _ompl_path(world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray, c
         start[i], goal[i] = float(q_start[i]), float(q_goal[i])
     setup.setStartAndGoalStates(start, goal)
     setup.setPlanner(og.RRTConnect(info))
-    best = None
-    for k in range(config.max_detour_tries):
-        left = config.planning_time_s - (time.perf_counter() - start_time)
-        if k > 0 and left <= 0.0:
-            break
-        setup.clear()
-        setup.solve(left if k > 0 else config.planning_time_s)
-        if not setup.haveExactSolutionPath():
-            break
-        path = setup.getSolutionPath()
-        og.PathSimplifier(info).simplify(path, config.simplify_time_s)
-        waypoints = np.array([[path.getState(k)[i] for i in range(6)] for k in range(path.getStateCount())])
-        waypoints[0], waypoints[-1] = q_start, q_goal
-        if best is None or _joint_travel(waypoints) < _joint_travel(best):
-            best = waypoints
-        # RRT-Connect's paths are random: one that winds (far longer than the straight line) is
-        # planned again, and the shortest kept (a held object is flung out on a winding transfer).
-        if _joint_travel(best) <= config.max_detour_ratio * np.abs(q_goal - q_start).sum() + 0.5:
-            break
-    return best, time.perf_counter() - start_time
-
-
-def _joint_travel(waypoints: np.ndarray) -> float:
-    """Total joint travel (rad, summed over joints) along a polyline of configurations."""
-    return float(np.abs(np.diff(waypoints, axis=0)).sum())
+    setup.solve(config.planning_time_s)
+    if not setup.haveExactSolutionPath():
+        return None, time.perf_counter() - start_time
+    path = setup.getSolutionPath()
+    og.PathSimplifier(info).simplify(path, config.simplify_time_s)
+    waypoints = np.array([[path.getState(k)[i] for i in range(6)] for k in range(path.getStateCount())])
+    waypoints[0], waypoints[-1] = q_start, q_goal
+    return waypoints, time.perf_counter() - start_time
 
 
 def _densify(waypoints: np.ndarray) -> np.ndarray:
