@@ -322,12 +322,13 @@ class CollisionWorld:
         return list(full)
 
     def X_WG(self, q: np.ndarray) -> np.ndarray:
-        """Pose of the gripper's grasp frame G in W at arm configuration q (UR5 DH kinematics)."""
+        """Pose of the gripper's grasp frame G in W at arm configuration q (UR5 DH kinematics); q of
+        shape (..., 6) gives poses (..., 4, 4)."""
         return self.X_W_dh @ ur5_dh_forward_kinematics(q) @ self.X_flange_G
 
     def p_WG(self, qs: np.ndarray) -> np.ndarray:
         """Positions (N, 3) of G's origin in W for configurations qs (N, 6)."""
-        return np.array([self.X_WG(q)[:3, 3] for q in np.atleast_2d(qs)])
+        return self.X_WG(np.atleast_2d(qs))[:, :3, 3]
 
     # ---- queries ---------------------------------------------------------------------------
 

@@ -163,12 +163,9 @@ class ArmIK:
         """Closed-form configurations (k, 6) inside the planning box reaching X_WG, nearest q_ref first."""
         q_ref = np.asarray(HOME_Q if q_ref is None else q_ref, float)
         X_DF = np.linalg.inv(self.world.X_W_dh) @ X_WG @ np.linalg.inv(self.world.X_flange_G)
-        out = []
-        for q in ur5_analytic_ik(X_DF):
-            wrapped = wrap_into_box(q, q_ref)
-            if wrapped is not None and np.allclose(ur5_dh_forward_kinematics(wrapped), X_DF, atol=1e-6):
-                out.append(wrapped)
-        out = np.array(out).reshape(-1, 6)
+        wrapped = [w for w in (wrap_into_box(q, q_ref) for q in ur5_analytic_ik(X_DF)) if w is not None]
+        out = np.array(wrapped).reshape(-1, 6)
+        out = out[np.all(np.abs(ur5_dh_forward_kinematics(out) - X_DF) <= 1e-6 + 1e-5 * np.abs(X_DF), axis=(1, 2))]
         return out[np.argsort(np.linalg.norm(out - q_ref, axis=1))] if len(out) else out
 
     def _program(self, X_WG: np.ndarray, with_collision: bool, min_distance_m: float):

@@ -101,17 +101,28 @@ def ur5_model() -> RobotModel:
     return RobotModel(urdf_path, mesh_dir)
 
 
+def _dh_terms() -> np.ndarray:
+    """Per joint, the constant, cos(theta) and sin(theta) parts (3, 4, 4) of its DH transform."""
+    terms = np.zeros((6, 3, 4, 4))
+    for j, (d, a, alpha) in enumerate(zip(UR5_DH_D, UR5_DH_A, UR5_DH_ALPHA)):
+        ca, sa = np.cos(alpha), np.sin(alpha)
+        terms[j, 0, 2, 1:] = sa, ca, d
+        terms[j, 0, 3, 3] = 1.0
+        terms[j, 1, 0, 0], terms[j, 1, 1, 1], terms[j, 1, 1, 2], terms[j, 1, 0, 3] = 1.0, ca, -sa, a
+        terms[j, 2, 1, 0], terms[j, 2, 0, 1], terms[j, 2, 0, 2], terms[j, 2, 1, 3] = 1.0, -ca, sa, a
+    return terms
+
+
+_DH_TERMS = _dh_terms()
+
+
 def ur5_dh_forward_kinematics(q: np.ndarray) -> np.ndarray:
-    """Pose (4x4) of the flange in the UR5 DH base frame from the published DH parameters."""
-    X = np.eye(4)
-    for theta, d, a, alpha in zip(q, UR5_DH_D, UR5_DH_A, UR5_DH_ALPHA):
-        ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
-        X = X @ np.array(
-            [
-                [ct, -st * ca, st * sa, a * ct],
-                [st, ct * ca, -ct * sa, a * st],
-                [0.0, sa, ca, d],
-                [0.0, 0.0, 0.0, 1.0],
-            ]
-        )
+    """Pose (4x4) of the flange in the UR5 DH base frame from the published DH parameters; q of
+    shape (..., 6) gives poses (..., 4, 4)."""
+    q = np.asarray(q, float)[..., None, None]
+    c, s = np.cos(q), np.sin(q)
+    X = None
+    for j, (C, A, B) in enumerate(_DH_TERMS):
+        T = C + c[..., j, :, :] * A + s[..., j, :, :] * B
+        X = T if X is None else X @ T
     return X

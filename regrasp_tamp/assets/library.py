@@ -115,24 +115,33 @@ def _generate(category: str, kind: str, index: int, count: int) -> Asset:
 
 
 @functools.cache
-def asset_library() -> dict[str, Asset]:
-    """Every asset of the library, by name (deterministic from `LIBRARY_SEED`)."""
-    assets = {}
+def _catalogue() -> dict[str, tuple[str, str, int, int]]:
+    """Every asset's name -> (category, kind, index, instances of its category)."""
+    out = {}
     for kind, shapes, count in (("object", OBJECT_SHAPES, OBJECTS_PER_CATEGORY),
                                 ("support", SUPPORT_SHAPES, SUPPORTS_PER_CATEGORY)):
         for category in sorted(shapes):
             for index in range(count):
-                asset = _generate(category, kind, index, count)
-                assets[asset.name] = asset
-    return assets
+                out[f"{category}_{index:02d}"] = (category, kind, index, count)
+    return out
+
+
+@functools.cache
+def _asset(name: str) -> Asset:
+    return _generate(*_catalogue()[name])
+
+
+def asset_library() -> dict[str, Asset]:
+    """Every asset of the library, by name (deterministic from `LIBRARY_SEED`)."""
+    return {name: _asset(name) for name in _catalogue()}
 
 
 def get_asset(name: str) -> Asset:
-    library = asset_library()
-    if name not in library:
-        raise UnknownAssetError(f"unknown asset '{name}' (the library has e.g. {', '.join(list(library)[:3])}, "
+    """One asset by name, generated on first use (the whole library takes seconds)."""
+    if name not in _catalogue():
+        raise UnknownAssetError(f"unknown asset '{name}' (the library has e.g. {', '.join(list(_catalogue())[:3])}, "
                                 "...; `regrasp assets --json` lists them all)")
-    return library[name]
+    return _asset(name)
 
 
 def _write_atomic(path: Path, text: str) -> None:

@@ -6,12 +6,22 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 import torch
 from torch import nn
 
 
 def farthest_point_sample(xyz: torch.Tensor, num_samples: int) -> torch.Tensor:
     """Indices (B, S) of S points chosen by iterative farthest point sampling (first point: index 0)."""
+    if xyz.requires_grad or xyz.device.type != "cpu":
+        return _farthest_point_sample(xyz, num_samples)
+    # The loop is S tiny steps: numpy's per-call cost on a CPU is a fraction of torch's, and the
+    # float32 arithmetic (and the first index among equal maxima) is the same.
+    planes = xyz.detach().permute(2, 0, 1).contiguous().numpy()
+    return torch.from_numpy(_farthest_point_sample_numpy(planes, num_samples))
+
+
+def _farthest_point_sample(xyz: torch.Tensor, num_samples: int) -> torch.Tensor:
     B, N, _ = xyz.shape
     indices = torch.zeros(B, num_samples, dtype=torch.long, device=xyz.device)
     distance = torch.full((B, N), float("inf"), device=xyz.device)
@@ -24,6 +34,31 @@ def farthest_point_sample(xyz: torch.Tensor, num_samples: int) -> torch.Tensor:
         c = xyz[batch, farthest]
         d2 = (x - c[:, 0:1]) ** 2 + (y - c[:, 1:2]) ** 2 + (z - c[:, 2:3]) ** 2
         distance = torch.minimum(distance, d2)
+        farthest = distance.argmax(-1)
+    return indices
+
+
+def _farthest_point_sample_numpy(planes: np.ndarray, num_samples: int) -> np.ndarray:
+    """`farthest_point_sample` on coordinate planes (3, B, N)."""
+    x, y, z = planes
+    B, N = x.shape
+    indices = np.zeros((B, num_samples), np.int64)
+    distance = np.full((B, N), np.inf, np.float32)
+    farthest = np.zeros(B, np.int64)
+    batch = np.arange(B)
+    d2 = np.empty((B, N), np.float32)
+    t = np.empty((B, N), np.float32)
+    for i in range(num_samples):
+        indices[:, i] = farthest
+        np.subtract(x, x[batch, farthest][:, None], out=d2)
+        np.multiply(d2, d2, out=d2)
+        np.subtract(y, y[batch, farthest][:, None], out=t)
+        np.multiply(t, t, out=t)
+        np.add(d2, t, out=d2)
+        np.subtract(z, z[batch, farthest][:, None], out=t)
+        np.multiply(t, t, out=t)
+        np.add(d2, t, out=d2)
+        np.minimum(distance, d2, out=distance)
         farthest = distance.argmax(-1)
     return indices
 
