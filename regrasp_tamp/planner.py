@@ -177,41 +177,54 @@ class _Search(TurnOverSteering, GoalSteering):
         return sorted(n for n in resting if n != self.target)
 
     def children(self, node: Node, target_only: bool) -> Iterator[Node]:
+        """The node's children, lazily: per mover, per support (the other objects, then the table
+        spots), the best-ranked placements that a pick and physics allow. While the target is steered
+        over its faces (`turning`), its supports take turns, one child each: the faces on the table
+        lead to a goal, but a goal on a support (a corkscrew in a bowl) may be nearer."""
         if node.depth >= self.config.max_depth:
             return
         for mover in self.movers(node, target_only):
             views = {on_table: self.views(node, mover, on_table) for on_table in (True, False)}
-            for support, cloud_or_xy in self.supports_for(node, mover):
-                if time.perf_counter() > self.deadline:
-                    return
-                sampled = [p for X_view in views[support.startswith(TABLE)]
-                           for p in self.sampled(mover, X_view, support, cloud_or_xy)]
-                taken = 0
-                candidates = self.candidates(node, mover, sampled)
-                if mover == self.target:
-                    candidates = self.goals_on(node, support) + candidates
-                for ranked in candidates:
-                    if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
-                        break
-                    if not self.graspable_at(node, mover, ranked.X_WO):
-                        continue
-                    placement = self.certified(node, ranked) if self.config.certify_placements else ranked
-                    if placement is None:
-                        continue
-                    taken += 1
-                    edge = self.make_edge(node, mover, placement)
-                    if edge is None:
-                        continue
-                    poses = dict(node.poses)
-                    poses[mover] = placement.X_WO
-                    supports = dict(node.supports)
-                    supports[mover] = support.split("@")[0]
-                    with self.timer.time("nodes"):
-                        child = self.add_node(poses, node.id, node.depth + 1, supports=supports)
-                    self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
-                    if mover == self.target:
-                        self.record_bridge(child, ranked, placement)
-                    yield child
+            per_support = [self._children_on(node, mover, views[support.startswith(TABLE)], support, cloud_or_xy)
+                           for support, cloud_or_xy in self.supports_for(node, mover)]
+            if mover == self.target and self.turning:
+                yield from _take_turns(per_support)
+            else:
+                for generator in per_support:
+                    yield from generator
+
+    def _children_on(self, node: Node, mover: str, views: list[np.ndarray], support: str,
+                     cloud_or_xy: np.ndarray) -> Iterator[Node]:
+        """Children moving `mover` onto `support`: up to `placements_per_support` certified placements."""
+        if time.perf_counter() > self.deadline:
+            return
+        sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
+        taken = 0
+        candidates = self.candidates(node, mover, sampled)
+        if mover == self.target:
+            candidates = self.goals_on(node, support) + candidates
+        for ranked in candidates:
+            if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
+                return
+            if not self.graspable_at(node, mover, ranked.X_WO):
+                continue
+            placement = self.certified(node, ranked) if self.config.certify_placements else ranked
+            if placement is None:
+                continue
+            taken += 1
+            edge = self.make_edge(node, mover, placement)
+            if edge is None:
+                continue
+            poses = dict(node.poses)
+            poses[mover] = placement.X_WO
+            supports = dict(node.supports)
+            supports[mover] = support.split("@")[0]
+            with self.timer.time("nodes"):
+                child = self.add_node(poses, node.id, node.depth + 1, supports=supports)
+            self.edges[child.id] = Edge(node.id, child.id, mover, placement, edge[0], edge[1])
+            if mover == self.target:
+                self.record_bridge(child, ranked, placement)
+            yield child
 
     def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
         """The grasps a placement of `mover` should suit, most binding first: the held grasp for the
@@ -472,6 +485,18 @@ class _Search(TurnOverSteering, GoalSteering):
             return None
         steps.append(final)
         return steps
+
+
+def _take_turns(generators: list[Iterator[Node]]) -> Iterator[Node]:
+    """One item from each generator in turn, until all run dry."""
+    active = list(generators)
+    while active:
+        for generator in list(active):
+            item = next(generator, None)
+            if item is None:
+                active.remove(generator)
+            else:
+                yield item
 
 
 def _distinct(placements: list[Placement], limit: int, min_shift_m: float = 0.01,

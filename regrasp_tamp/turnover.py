@@ -20,7 +20,7 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.placement.geometry import yaw_matrix
-from regrasp_tamp.plan import Node, Placement
+from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.scene import Grasp
 from regrasp_tamp.streams import free_table_spots
 
@@ -97,7 +97,6 @@ class TurnOverSteering:
         self._faces: dict[str, list[np.ndarray]] = {}
         self._reachable: dict[tuple[int, str], np.ndarray] = {}
         self._needed: dict[int, float] = {}
-        self._goal_screens: dict[int, bool] = {}
         self._turning: bool | None = None
 
     @property
@@ -202,19 +201,13 @@ class TurnOverSteering:
 
     def placements_needed(self, node: Node) -> float:
         """Estimated placements of the target still needed before the target grasp (`TurnGraph`),
-        at most `max_depth`: 0 where the target grasp passes its screen, else from the faces the
-        node's `next_faces` found, or (before) from those its screened grasps may reach."""
-        graph = self.turn_graph(self.target)
-        if node.id not in self._goal_screens:
-            with self.timer.time("edges"):
-                self.set_world(node, hand_empty=True)
-                self._goal_screens[node.id] = node.held != self.target and self.checker.screen_grasp(
-                    self.target, self.scene.target_grasp, node.poses[self.target]) is None
-        if self._goal_screens[node.id]:
-            return 0.0
+        at most `max_depth`, for a node that failed the goal test (every node the search queues):
+        from the faces the node's `next_faces` found, or (before) from those its screened grasps
+        may reach; at least 1, even where the target grasp passes its cheap screen (in a box, on a
+        support: the screen passed there and the full operation did not)."""
         needed = self._needed.get(node.id)
         if needed is None:
-            needed = graph.placements_needed(False, self.reachable_faces(node, self.target))
+            needed = self.turn_graph(self.target).placements_needed(False, self.reachable_faces(node, self.target))
         return min(needed, float(self.config.max_depth))
 
     def resting_face(self, name: str, X_WO: np.ndarray, max_tilt_deg: float = 20.0) -> int | None:
@@ -227,14 +220,16 @@ class TurnOverSteering:
 
     def faces_to_goal(self, node: Node, mover: str, placements: list[Placement]) -> list[float]:
         """Per placement of the target: how many placements its resting face still is from a goal
-        face (`TurnGraph`); off the faces (on a support, tilted), as many as from where it is now.
+        face (`TurnGraph`); off the table's faces (on a support, tilted), as many as from where it is
+        now (the most, where that is off them too).
         0 for the other objects, and when the search is not `turning`."""
         if mover != self.target or not self.turning:
             return [0.0] * len(placements)
         to_goal = self.turn_graph(mover).to_goal
-        now = self.resting_face(mover, self.world_pose(node, mover))
+        on_table = node.held != mover and node.supports.get(mover) == TABLE
+        now = self.resting_face(mover, node.poses[mover]) if on_table else None
         now = float(to_goal.max(initial=0.0) if now is None else to_goal[now])
-        faces = [self.resting_face(mover, p.X_WO) for p in placements]
+        faces = [self.resting_face(mover, p.X_WO) if p.support.startswith(TABLE) else None for p in placements]
         return [now if k is None else float(to_goal[k]) for k in faces]
 
 

@@ -45,7 +45,7 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
     assert graph.progress[0] == np.inf
 
 
-def _search(scene_path):
+def _search(scene_path, sampler=None):
     import time
 
     from regrasp_tamp.perception import observe_scene
@@ -57,8 +57,8 @@ def _search(scene_path):
 
     scene = Scene.from_yaml(scene_path)
     observed, clouds = observe_scene(scene)
-    search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
-                     observed)
+    search = _Search(scene, sampler or HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(),
+                     clouds, observed)
     held = scene.held_object
     poses = {n: X for n, X in observed.items() if held is None or n != held.name}
     root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
@@ -96,6 +96,24 @@ def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
     ranked = search.faces_to_goal(root, target, [Placement(target, TABLE, root.poses[target], 0.9),
                                                  Placement(target, TABLE, X_next, 0.5)])
     assert ranked[1] < ranked[0]
+    # On the mug the table's faces say nothing: as far from a goal as where the hammer lies now.
+    on_mug = search.faces_to_goal(root, target, [Placement(target, "mug_1", X_next, 0.5)])
+    assert on_mug == [graph.to_goal[start]]
+
+
+def test_a_turning_search_tries_the_supports_in_turn():
+    """bench_23: the hammer can be turned over on the table (two placements), but the open box comes
+    first among its supports, and its placements there (where the target grasp passes the cheap
+    screen and fails the full check) used to fill the root's first twelve children. The supports
+    now take turns, one child each."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.placement import make_sampler
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_23.yaml", make_sampler("learned"))
+    assert search.turning
+    children = search.children(root, target_only=True)
+    supports = [search.edges[next(children).id].placement.support.split("@")[0] for _ in range(2)]
+    assert sorted(supports) == ["box_1", "table"]
 
 
 def test_the_search_does_not_steer_when_no_face_leads_to_a_goal(teaser_path):
