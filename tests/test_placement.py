@@ -44,6 +44,8 @@ def test_farthest_point_sampling_spreads_and_ball_query_stays_in_radius():
     nbr = ball_query(xyz, centres, 0.2, 8)
     grouped = torch.gather(xyz, 1, nbr.reshape(2, -1, 1).expand(-1, -1, 3)).reshape(2, 16, 8, 3)
     assert torch.all((grouped - centres.unsqueeze(2)).norm(dim=-1) <= 0.2 + 1e-6)
+    # The numpy loop used on CPU tensors picks exactly the points of the torch loop (used with grad or on a GPU).
+    assert torch.equal(idx, farthest_point_sample(xyz.clone().requires_grad_(True), 16))
 
 
 def test_network_shapes():

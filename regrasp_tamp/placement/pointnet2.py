@@ -13,7 +13,7 @@ from torch import nn
 
 def farthest_point_sample(xyz: torch.Tensor, num_samples: int) -> torch.Tensor:
     """Indices (B, S) of S points chosen by iterative farthest point sampling (first point: index 0)."""
-    if xyz.requires_grad or xyz.device.type != "cpu":
+    if xyz.requires_grad or xyz.device.type != "cpu" or xyz.dtype != torch.float32:
         return _farthest_point_sample(xyz, num_samples)
     # The loop is S tiny steps: numpy's per-call cost on a CPU is a fraction of torch's, and the
     # float32 arithmetic (and the first index among equal maxima) is the same.
