@@ -29,6 +29,14 @@ class Polytope:
     offsets: np.ndarray  # (F,)
     vertices: np.ndarray  # (V, 3)
 
+    @property
+    def xy_min(self) -> np.ndarray:
+        return self.vertices[:, :2].min(axis=0)
+
+    @property
+    def xy_max(self) -> np.ndarray:
+        return self.vertices[:, :2].max(axis=0)
+
 
 @functools.cache
 def asset_polytopes(asset_name: str) -> tuple[Polytope, ...]:
@@ -63,11 +71,16 @@ def ray_hits(points: np.ndarray, u: np.ndarray, poly: Polytope) -> tuple[np.ndar
 
 
 def _moves(points: np.ndarray, u: np.ndarray, polys: list[Polytope]) -> tuple[float, float]:
-    """How far the points can move along u before entering a polytope (free), and how far they must
-    move back along -u to leave every polytope they are inside (stuck); inf / 0 when none applies."""
+    """How far the points can move along the vertical u before entering a polytope (free), and how far
+    they must move back along -u to leave every polytope they are inside (stuck); inf / 0 when none
+    applies. (A vertical line meets a polytope only within its xy bounds: only those points are cast.)"""
     free, stuck = np.inf, 0.0
+    xy = points[:, :2]
     for poly in polys:
-        t_in, t_out = ray_hits(points, u, poly)
+        near = np.all((xy >= poly.xy_min) & (xy <= poly.xy_max), axis=1)
+        if not near.any():
+            continue
+        t_in, t_out = ray_hits(points[near], u, poly)
         hit = t_in <= t_out
         ahead = hit & (t_in >= 0)
         if ahead.any():

@@ -7,21 +7,61 @@ arrangement (the sampler's placements on each support, certified, where the targ
 valid operation), collects the *bridge grasps* that can put the target down at one of them, and
 then ranks the target's placements elsewhere by whether a bridge grasp can take it there, and
 offers the goals themselves first whenever the target may be placed on their support.
+
+The sampler's proposals seldom hold a goal: its generator puts an object in the few resting modes
+it learned (a knife on a box's floor), rarely in the one orientation the target grasp needs
+(grasped from above). So the goals are also sought among *seeds* (`seed_poses`): the target in the
+orientations the target grasp approaches from above in, turned about the vertical and dropped onto
+the support at a lattice of spots, judged and refined by the sampler (`refine`: the learned
+sampler's classifier and CEM), then certified like any proposal.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.contact import settle
 from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.scene import Grasp
-from regrasp_tamp.turnover import approach_down
+from regrasp_tamp.turnover import approach_down, yaw_turns
+
+
+def seed_poses(asset_name: str, orientations_W: list[np.ndarray], support_cloud_W: np.ndarray,
+               others: list[tuple[str, np.ndarray]], table_z: float, yaws: int, grid: int) -> list[np.ndarray]:
+    """X_WO of the object (asset) in each of `orientations_W` (R_WO), turned about z_W by `yaws`
+    angles, its centre of mass over a `grid` x `grid` lattice on the support cloud's xy extent,
+    dropped from 5 cm above the support's top until it touches (`contact.settle` against `others`
+    and the table); only those that come to rest above the table (on the support). Collisions with
+    anything else are left to the checks every placement gets."""
+    asset = get_asset(asset_name)
+    vertices_O = np.asarray(asset.mesh.vertices)
+    lo, hi = support_cloud_W[:, :2].min(axis=0), support_cloud_W[:, :2].max(axis=0)
+    top = float(support_cloud_W[:, 2].max())
+    spots = (np.arange(grid) + 0.5) / grid
+    out = []
+    for R_WO in orientations_W:
+        X_R = np.eye(4)
+        X_R[:3, :3] = R_WO
+        for X_turned in yaw_turns(X_R, asset.p_OScm, yaws):
+            R = X_turned[:3, :3]
+            p_cm = R @ asset.p_OScm
+            drop_z = top + 0.05 - float((vertices_O @ R.T)[:, 2].min())
+            for fx in spots:
+                for fy in spots:
+                    X = X_turned.copy()
+                    X[:2, 3] = lo + (hi - lo) * [fx, fy] - p_cm[:2]
+                    X[2, 3] = drop_z
+                    X = settle(asset_name, X, others, table_z, max_shift_m=top + 0.06 - table_z)
+                    if X is not None and (vertices_O @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005:
+                        out.append(X)
+    return out
 
 
 class GoalSteering:
     """Mixed into the search, which provides `scene`, `config`, `nodes`, `checker`, `timer`,
     `target`, `turning`, `set_world`, `supports_for`, `views`, `sampled`, `candidates`,
-    `certified`, `goal_operation`, `near_com_grasps`, `pick_grasps`, `from_above` and `X_OG`."""
+    `certified`, `goal_operation`, `world_pose`, `assets`, `near_com_grasps`, `pick_grasps`, `from_above` and `X_OG`."""
 
     def init_goal_steering(self) -> None:
         self._goals: list[Placement] | None = None
@@ -46,19 +86,42 @@ class GoalSteering:
             if support.startswith(TABLE):
                 continue
             sampled = [p for X_view in views for p in self.sampled(target, X_view, support, cloud)]
-            found, certified = 0, 0
-            for placement in self._screened_for_target_grasp(root, self.candidates(root, target, sampled)):
-                if found >= limit or certified >= 3 * limit:
-                    break
-                placement = self.certified(root, placement)
-                if placement is None:
-                    continue
-                certified += 1
-                if self.goal_operation(self._with_target_at(root, placement)) is not None:
-                    self._goals.append(placement)
-                    found += 1
+            found = self._goals_among(root, sampled, limit)
+            if not found:  # seeds only where the sampler's proposals hold no goal
+                found = self._goals_among(root, self.seeded_goals(root, [X[:3, :3] for X in views[1:]], support, cloud),
+                                          limit)
+            self._goals += found
         self._bridges = self._bridge_grasps(root, self._goals)
         return self._goals
+
+    def _goals_among(self, root: Node, sampled: list[Placement], limit: int) -> list[Placement]:
+        """Up to `limit` goals among the `sampled` placements of the target (certified; at most 3 x
+        `limit` certified), the candidates whose target-grasp screen passes first."""
+        found, certified = [], 0
+        for placement in self._screened_for_target_grasp(root, self.candidates(root, self.target, sampled)):
+            if len(found) >= limit or certified >= 3 * limit:
+                break
+            placement = self.certified(root, placement)
+            if placement is None:
+                continue
+            certified += 1
+            if self.goal_operation(self._with_target_at(root, placement)) is not None:
+                found.append(placement)
+        return found
+
+    def seeded_goals(self, root: Node, orientations_W: list[np.ndarray], support: str,
+                     cloud: np.ndarray) -> list[Placement]:
+        """The target's `seed_poses` on `support` (in `orientations_W`) where the target grasp passes its
+        screen, judged by the sampler."""
+        if self.config.goal_seed_grid <= 0 or not orientations_W:
+            return []
+        with self.timer.time("nodes"):
+            seeds = seed_poses(self.assets[self.target], orientations_W, cloud,
+                               [(self.assets[support], root.poses[support])],
+                               float(self.scene.X_WT[2, 3]), self.config.goal_seed_yaws, self.config.goal_seed_grid)
+        seeds = self._screened_for_target_grasp(root, [Placement(self.target, support, X, 1.0) for X in seeds])
+        return self.placements.refined(self.target, self.world_pose(root, self.target), support, cloud,
+                                       [p.X_WO for p in seeds])
 
     def _screened_for_target_grasp(self, node: Node, placements: list[Placement]) -> list[Placement]:
         with self.timer.time("edges"):

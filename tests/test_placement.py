@@ -136,6 +136,33 @@ def test_sampler_threshold_keeps_only_high_scores(small_sampler):
     assert len(out.poses) == int((out.all_scores > 0.5).sum())
 
 
+def test_refine_scores_given_poses_and_cem_never_lowers_them(small_sampler):
+    obj, sup = clouds()
+    poses = RandomSampler().sample(obj, sup, num_samples=12, seed=1).poses
+    plain = small_sampler.with_cem(CEMConfig(iterations=0)).refine(obj, sup, poses, threshold=0.0, seed=2)
+    refined = small_sampler.refine(obj, sup, poses, threshold=0.0, seed=2)
+    # Without CEM: the classifier's scores of the very poses given, best first.
+    order = np.argsort(-plain.all_scores, kind="stable")
+    np.testing.assert_allclose(plain.poses, poses[order], atol=1e-5)
+    assert np.all(np.diff(refined.scores) <= 0) and len(refined.all_scores) == len(poses)
+    assert np.all(refined.all_scores >= plain.all_scores - 1e-6)  # same seed: same clouds, CEM keeps the best
+    unjudged = RandomSampler().refine(obj, sup, poses)
+    np.testing.assert_array_equal(unjudged.poses, poses)
+    assert np.all(unjudged.scores == 1.0)
+
+
+@pytest.mark.parametrize("poses, message", [
+    (np.zeros((0, 4, 4)), "non-empty \\(K, 4, 4\\)"),
+    (np.full((2, 4, 4), np.nan), "NaN"),
+    (np.repeat(np.diag([2.0, 1.0, 1.0, 1.0])[None], 2, axis=0), "not all are rigid"),
+])
+def test_refine_refuses_bad_poses(poses, message, small_sampler):
+    obj, sup = clouds()
+    for s in (small_sampler, RandomSampler()):
+        with pytest.raises(ValueError, match=message):
+            s.refine(obj, sup, poses)
+
+
 @pytest.mark.parametrize("sampler", [RandomSampler(), HeuristicSampler()])
 @pytest.mark.parametrize("bad, message", [
     (lambda o, s: (np.zeros((0, 3)), s), "object cloud: has 0 points"),

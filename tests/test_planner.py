@@ -259,3 +259,43 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     assert turning.turning and not turning.steers_to_supports()
     assert turning.bridge_orientations(turning_root, turning_root.poses[turning.target]) == []
     assert turning._goals is None and turning.goal_placements_needed(turning_root) == 0.0
+
+
+def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
+    """bench_09: the spatula's target grasp works only with it on the box, in an orientation the
+    learned generator does not propose there (it puts the spatula on the box's floor). Seeds, the
+    spatula turned so that the target grasp comes from above and dropped onto the box at a lattice
+    of spots and turns, judged by the sampler's classifier, hold goals; without them none is found."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.goal_steering import seed_poses
+    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.planner import PlannerConfig, _Search
+    from regrasp_tamp.streams import StageTimer
+
+    sampler = make_sampler("learned")
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_09.yaml")
+    observed, clouds = observe_scene(scene)
+
+    def start(config):
+        search = _Search(scene, sampler, config, 0, time.perf_counter() + 120, StageTimer(), clouds, observed)
+        return search, search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+
+    unseeded, _ = start(PlannerConfig(goal_seed_grid=0))
+    assert unseeded.steers_to_supports() and unseeded.support_goals() == []
+    search, root = start(PlannerConfig())
+    goals = search.support_goals()
+    assert goals and all(g.support == "box_1" for g in goals)
+    for goal in goals:
+        assert search.goal_operation(search._with_target_at(root, goal)) is not None
+    assert search._bridges
+
+    target, box = search.assets[search.target], search.assets["box_1"]
+    R_WO = search.views(root, search.target, on_table=False)[1][:3, :3]
+    table_z = float(scene.X_WT[2, 3])
+    seeds = seed_poses(target, [R_WO], clouds["box_1"], [(box, observed["box_1"])], table_z, yaws=4, grid=3)
+    assert seeds
+    vertices = np.asarray(get_asset(target).mesh.vertices)
+    for X in seeds:
+        assert (vertices @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005  # on the box, not the table
+        assert np.allclose(X[2, :3], R_WO[2])  # turned about the vertical only

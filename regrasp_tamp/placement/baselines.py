@@ -1,6 +1,6 @@
 """Baseline placement samplers of the paper's Table 1, with the learned sampler's interface.
 
-They have no classifier: every pose they propose gets score 1 and is kept.
+They have no classifier: every pose they propose (or are given to `refine`) gets score 1 and is kept.
 """
 
 from __future__ import annotations
@@ -11,10 +11,19 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.placement.geometry import cloud_centre, translation
-from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, keep
+from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, check_poses, keep
 
 
-class RandomSampler:
+class _Unjudged:
+    def refine(self, object_points, support_points, poses, threshold: float = 0.8,
+               seed: int = 0) -> PlacementSamples:
+        """The given candidate placements as they are, each with score 1 (a baseline has no judge)."""
+        check_clouds(object_points, support_points)
+        poses = check_poses(poses)
+        return keep(poses, np.ones(len(poses)), threshold, {})
+
+
+class RandomSampler(_Unjudged):
     """Rotation uniform on SO(3); translation uniform in [+-0.05, +-0.05, z + 0.02] in the support's
     frame, z its top (the paper's Random baseline)."""
 
@@ -32,7 +41,7 @@ class RandomSampler:
         return keep(all_T, np.ones(num_samples), threshold, {"proposal": time.perf_counter() - start})
 
 
-class HeuristicSampler:
+class HeuristicSampler(_Unjudged):
     """xy within 0.9 of the support's radius, the object's lowest point 1 cm above the support's
     top, the object's longest axis (PCA of its cloud) horizontal, random yaw and roll about it."""
 

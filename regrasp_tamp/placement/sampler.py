@@ -57,6 +57,19 @@ def check_clouds(object_points, support_points) -> tuple[np.ndarray, np.ndarray]
             check_cloud(support_points, "support cloud", MIN_SUPPORT_POINTS))
 
 
+def check_poses(poses) -> np.ndarray:
+    """A (K, 4, 4) finite float array of rigid transforms, or a ValueError saying why."""
+    poses = np.asarray(poses, dtype=np.float64)
+    if poses.ndim != 3 or poses.shape[1:] != (4, 4) or len(poses) == 0:
+        raise ValueError(f"poses: expected a non-empty (K, 4, 4) array, got shape {poses.shape}")
+    if not np.isfinite(poses).all():
+        raise ValueError("poses: some are NaN or infinite")
+    R = poses[:, :3, :3]
+    if not np.allclose(R @ R.transpose(0, 2, 1), np.eye(3), atol=1e-5) or not np.allclose(poses[:, 3], [0, 0, 0, 1]):
+        raise ValueError("poses: not all are rigid transforms")
+    return poses
+
+
 def keep(all_T: np.ndarray, all_s: np.ndarray, threshold: float, timings: dict) -> PlacementSamples:
     order = np.argsort(-all_s, kind="stable")
     kept = order[all_s[order] > threshold]
@@ -135,7 +148,7 @@ class PlacementSampler:
         timings = {}
         start = time.perf_counter()
         c_o, c_s = cloud_centre(obj), cloud_centre(sup)
-        pc, cc = self.proposal.config, self.classifier.config
+        pc = self.proposal.config
         as_tensor = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))
         obj_g = resample(obj, pc.num_points, rng) - c_o
         sup_g = as_tensor(resample(sup, pc.num_points, rng) - c_s).unsqueeze(0)
@@ -154,10 +167,33 @@ class PlacementSampler:
             T_parts.append(T_net @ torch.from_numpy(translation(-c_t) @ turn))
         T = torch.cat(T_parts).float()
         timings["proposal"] = time.perf_counter() - start
+        return self._judged(obj, sup, c_o, c_s, T, threshold, rng, generator, timings)
 
+    def refine(self, object_points, support_points, poses, threshold: float = 0.8,
+               seed: int = 0) -> PlacementSamples:
+        """Candidate placements from elsewhere (`poses` (K, 4, 4) in W, as `sample` returns them:
+        poses[k] @ p places an observed object point p) scored by the classifier and refined by CEM,
+        best first."""
+        previous = torch.get_num_threads()
+        torch.set_num_threads(self.threads)
+        try:
+            obj, sup = check_clouds(object_points, support_points)
+            poses = check_poses(poses)
+            c_o, c_s = cloud_centre(obj), cloud_centre(sup)
+            T = torch.from_numpy(translation(-c_s)[None] @ poses @ translation(c_o)[None]).float()
+            return self._judged(obj, sup, c_o, c_s, T, threshold, np.random.default_rng(seed),
+                                torch.Generator().manual_seed(seed), {})
+        finally:
+            torch.set_num_threads(previous)
+
+    @torch.no_grad()
+    def _judged(self, obj, sup, c_o, c_s, T: torch.Tensor, threshold: float, rng, generator,
+                timings: dict) -> PlacementSamples:
+        """Poses T (K, 4, 4) between the clouds centred at c_o and c_s, classified and refined by CEM."""
         start = time.perf_counter()
-        obj_c = as_tensor(resample(obj, cc.num_object_points, rng) - c_o)
-        sup_c = as_tensor(resample(sup, cc.num_support_points, rng) - c_s)
+        cc = self.classifier.config
+        obj_c = torch.from_numpy(np.asarray(resample(obj, cc.num_object_points, rng) - c_o, dtype=np.float32))
+        sup_c = torch.from_numpy(np.asarray(resample(sup, cc.num_support_points, rng) - c_s, dtype=np.float32))
 
         def score(poses: torch.Tensor) -> torch.Tensor:
             n = poses.shape[0]
