@@ -88,8 +88,9 @@ class GoalSteering:
             sampled = [p for X_view in views for p in self.sampled(target, X_view, support, cloud)]
             found = self._goals_among(root, sampled, limit)
             if not found:  # seeds only where the sampler's proposals hold no goal
-                found = self._goals_among(root, self.seeded_goals(root, [X[:3, :3] for X in views[1:]], support, cloud),
-                                          limit)
+                orientations = [X[:3, :3] for X in views[1:]]
+                seeds = self.seeded(root, target, self.scene.target_grasp, orientations, support, cloud)
+                found = self._goals_among(root, seeds, limit)
             self._goals += found
         self._bridges = self._bridge_grasps(root, self._goals)
         return self._goals
@@ -98,7 +99,8 @@ class GoalSteering:
         """Up to `limit` goals among the `sampled` placements of the target (certified; at most 3 x
         `limit` certified), the candidates whose target-grasp screen passes first."""
         found, certified = [], 0
-        for placement in self._screened_for_target_grasp(root, self.candidates(root, self.target, sampled)):
+        candidates = self.candidates(root, self.target, sampled)
+        for placement in self._screened(root, self.target, self.scene.target_grasp, candidates):
             if len(found) >= limit or certified >= 3 * limit:
                 break
             placement = self.certified(root, placement)
@@ -109,25 +111,24 @@ class GoalSteering:
                 found.append(placement)
         return found
 
-    def seeded_goals(self, root: Node, orientations_W: list[np.ndarray], support: str,
-                     cloud: np.ndarray) -> list[Placement]:
-        """The target's `seed_poses` on `support` (in `orientations_W`) where the target grasp passes its
-        screen, judged by the sampler."""
+    def seeded(self, node: Node, mover: str, grasp: Grasp, orientations_W: list[np.ndarray], support: str,
+               cloud: np.ndarray) -> list[Placement]:
+        """`mover`'s `seed_poses` on `support` (in `orientations_W`) where `grasp` passes its screen,
+        judged by the sampler: the `seed_proposals` best."""
         if self.config.goal_seed_grid <= 0 or not orientations_W:
             return []
         with self.timer.time("nodes"):
-            seeds = seed_poses(self.assets[self.target], orientations_W, cloud,
-                               [(self.assets[support], root.poses[support])],
+            seeds = seed_poses(self.assets[mover], orientations_W, cloud, [(self.assets[support], node.poses[support])],
                                float(self.scene.X_WT[2, 3]), self.config.goal_seed_yaws, self.config.goal_seed_grid)
-        seeds = self._screened_for_target_grasp(root, [Placement(self.target, support, X, 1.0) for X in seeds])
-        return self.placements.refined(self.target, self.world_pose(root, self.target), support, cloud,
-                                       [p.X_WO for p in seeds])
+        seeds = self._screened(node, mover, grasp, [Placement(mover, support, X, 1.0) for X in seeds])
+        judged = self.placements.refined(mover, self.world_pose(node, mover), support, cloud, [p.X_WO for p in seeds])
+        return judged[: self.config.seed_proposals]
 
-    def _screened_for_target_grasp(self, node: Node, placements: list[Placement]) -> list[Placement]:
+    def _screened(self, node: Node, mover: str, grasp: Grasp, placements: list[Placement]) -> list[Placement]:
+        """The placements of `mover` where `grasp` passes its screen (the hand empty)."""
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
-            return [p for p in placements
-                    if self.checker.screen_grasp(self.target, self.scene.target_grasp, p.X_WO) is None]
+            return [p for p in placements if self.checker.screen_grasp(mover, grasp, p.X_WO) is None]
 
     def _with_target_at(self, node: Node, placement: Placement) -> Node:
         """A node (not in the graph) like `node` with the hand empty and the target at `placement`."""

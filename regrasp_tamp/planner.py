@@ -67,6 +67,7 @@ class PlannerConfig:
     support_goals: int = 4  # goals sought on each support where no face leads to a goal (`GoalSteering`); 0: off
     goal_seed_grid: int = 3  # goals are also sought among seeds on a grid x grid lattice per support (0: off)
     goal_seed_yaws: int = 12  # ... each seed orientation turned about z_W this many times
+    seed_proposals: int = 24  # the best-scored seeds kept per support
     motion_time_limit_s: float = 5.0
 
 
@@ -201,6 +202,8 @@ class _Search(TurnOverSteering, GoalSteering):
         if time.perf_counter() > self.deadline:
             return
         sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
+        if node.held == mover and not support.startswith(TABLE) and self.steers_to_supports():
+            sampled += self.seeded(node, mover, node.held_grasp, [X[:3, :3] for X in views[1:]], support, cloud_or_xy)
         taken = 0
         candidates = self.candidates(node, mover, sampled)
         if mover == self.target:

@@ -97,15 +97,16 @@ class PlacementStream:
     def refined(self, object_name: str, X_WO_now: np.ndarray, support: str, support_cloud_W: np.ndarray,
                 candidates_X_WO: list[np.ndarray]) -> list[Placement]:
         """Candidate poses of `object_name` (now at X_WO_now) on `support`, from elsewhere than the
-        sampler's proposals, judged and refined by the sampler (`refine`), best first (not cached; the
-        sampler's seed sequence for `placements` is left as it was)."""
+        sampler's proposals, judged and refined by the sampler (`refine`), all of them best first (they
+        are physically plausible by construction: the score ranks them, physics judges them; not cached)."""
         if not candidates_X_WO:
             return []
         with self.timer.time("placement_sampling"):
             X_now_inv = np.linalg.inv(X_WO_now)
             out = self.sampler.refine(self.cloud_at(object_name, X_WO_now), support_cloud_W,
                                       np.array([X @ X_now_inv for X in candidates_X_WO]),
-                                      threshold=self.threshold, seed=self.seed)
+                                      threshold=-np.inf, seed=self.seed + self.calls)
+        self.calls += 1
         return [Placement(object_name, support, T @ X_WO_now, float(s)) for T, s in zip(out.poses, out.scores)]
 
 
