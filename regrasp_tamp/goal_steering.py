@@ -115,11 +115,11 @@ class GoalSteering:
                cloud: np.ndarray) -> list[Placement]:
         """`mover`'s `seed_poses` on `support` (in `orientations_W`) where `grasp` passes its screen,
         judged by the sampler: the `seed_proposals` best."""
-        if self.config.goal_seed_grid <= 0 or not orientations_W:
+        if self.config.seed_grid <= 0 or not orientations_W:
             return []
         with self.timer.time("nodes"):
             seeds = seed_poses(self.assets[mover], orientations_W, cloud, [(self.assets[support], node.poses[support])],
-                               float(self.scene.X_WT[2, 3]), self.config.goal_seed_yaws, self.config.goal_seed_grid)
+                               float(self.scene.X_WT[2, 3]), self.config.seed_yaws, self.config.seed_grid)
         seeds = self._screened(node, mover, grasp, [Placement(mover, support, X, 1.0) for X in seeds])
         judged = self.placements.refined(mover, self.world_pose(node, mover), support, cloud, [p.X_WO for p in seeds])
         return judged[: self.config.seed_proposals]

@@ -65,8 +65,8 @@ class PlannerConfig:
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
     support_goals: int = 4  # goals sought on each support where no face leads to a goal (`GoalSteering`); 0: off
-    goal_seed_grid: int = 3  # goals are also sought among seeds on a grid x grid lattice per support (0: off)
-    goal_seed_yaws: int = 12  # ... each seed orientation turned about z_W this many times
+    seed_grid: int = 3  # seeds for goals and the held target on supports: a grid x grid lattice (0: off)
+    seed_yaws: int = 12  # ... each seed orientation turned about z_W this many times
     seed_proposals: int = 24  # the best-scored seeds kept per support
     motion_time_limit_s: float = 5.0
 

@@ -281,7 +281,7 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
         search = _Search(scene, sampler, config, 0, time.perf_counter() + 120, StageTimer(), clouds, observed)
         return search, search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
 
-    unseeded, _ = start(PlannerConfig(goal_seed_grid=0))
+    unseeded, _ = start(PlannerConfig(seed_grid=0))
     assert unseeded.steers_to_supports() and unseeded.support_goals() == []
     search, root = start(PlannerConfig())
     goals = search.support_goals()
