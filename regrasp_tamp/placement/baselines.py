@@ -15,6 +15,8 @@ from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, check
 
 
 class _Unjudged:
+    """`refine` for a sampler without a classifier."""
+
     def refine(self, object_points, support_points, poses, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
         """The given candidate placements as they are, each with score 1 (a baseline has no judge)."""
