@@ -78,6 +78,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                                                  planner=planner)
                     row["executed_closed_loop_success"] = looped.success
                     row["closed_loop_replans"] = looped.replans
+                    row["closed_loop_reaims"] = looped.reaims
                     row["closed_loop_reason"] = looped.reason
             elif execute:
                 row["executed_success"] = False

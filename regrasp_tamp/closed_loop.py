@@ -1,14 +1,22 @@
-"""Closed-loop execution: when a placement drifts in physics, re-perceive and re-plan from the real state.
+"""Closed-loop execution: when a placement drifts in physics, re-aim the next pick or re-plan.
 
     run = execute_closed_loop(plan, scene, sampler=sampler)
 
-The plan is executed (`execution.execute`) until a placement goes off plan (the object settled
-elsewhere by more than the target grasp's own tolerance, 5 mm / 5 deg: the plan's later grasps
-of it would miss by that much; or a support was pushed); the simulation's state there (every object's pose and the
-arm's joint angles, the hand empty and open) becomes a new scene with the same target and target
-grasp, the planner perceives it through the scene's cameras and plans again, and the new plan
-runs from that state. At most `max_replans` times; the run succeeds when the last segment ends
-with the target grasp. The poses come from the simulator: a perfect pose tracker is assumed.
+The plan is executed (`execution.execute`) until a placement goes off plan by more than
+`REAIM_TOL` (2 mm / 2 deg: a pick whose fingers close off centre pushes a light object over, most
+of all one resting on a rim). The simulation's state there (every object's pose and the arm's
+joint angles, the hand empty and open) becomes a new scene. Then, in this order:
+
+1. *Re-aim* (`reaimed`): the next pick, with its planned grasp, at where its object really is
+   (a new grasping operation and motion); its lift goes on, object in hand, to the planned lift,
+   so the plan's later steps run unchanged (the object held as they assume).
+2. If that fails and the drift is beyond the target grasp's own tolerance (5 mm / 5 deg, or a
+   support was pushed): *re-plan* from the state (the planner perceives it through the scene's
+   cameras), with the same target and target grasp; at most `max_replans` times.
+3. Otherwise the plan's remaining steps run as they are.
+
+The run succeeds when the last segment ends with the target grasp. The poses come from the
+simulator: a perfect pose tracker is assumed.
 """
 
 from __future__ import annotations
@@ -16,29 +24,43 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from regrasp_tamp.execution import Execution, ExecutionConfig, execute
-from regrasp_tamp.plan import Plan
+import numpy as np
+
+from regrasp_tamp.collision import CollisionWorld
+from regrasp_tamp.execution import Execution, ExecutionConfig, StepRecord, execute, still_configuration
+from regrasp_tamp.motion_steps import MotionSteps
+from regrasp_tamp.operations import OperationChecker
+from regrasp_tamp.plan import Plan, Step
 from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 from regrasp_tamp.scene import Scene, SceneError, SceneObject
+from regrasp_tamp.streams import StageTimer
 
+REAIM_TOL = (0.002, 2.0)  # m, deg: a placement this far off plan gets its next pick re-aimed
+MAX_SEGMENTS = 12  # a bound on stops; each re-aim is one pick further along, so plans never reach it
 
 @dataclass(frozen=True)
 class ClosedLoopExecution:
-    """Every (plan, execution) segment run, and the outcome of the last."""
+    """Every (plan, execution) segment run, how each segment's plan came about ("planned",
+    "re-aimed", "re-planned", "continued"), and the outcome of the last."""
 
     success: bool
     reason: str
     segments: tuple[tuple[Plan, Execution], ...]
+    origins: tuple[str, ...] = ()
 
     @property
     def replans(self) -> int:
-        return len(self.segments) - 1
+        return self.origins.count("re-planned")
+
+    @property
+    def reaims(self) -> int:
+        return self.origins.count("re-aimed")
 
     def summary_lines(self) -> list[str]:
         head = "executed" if self.success else f"execution failed: {self.reason}"
-        lines = [f"{head} ({self.replans} re-plans)"]
-        for k, (plan, run) in enumerate(self.segments):
-            lines.append(f" segment {k + 1}: {len(plan.steps)} planned steps, {len(run.steps)} run"
+        lines = [f"{head} ({self.reaims} re-aimed picks, {self.replans} re-plans)"]
+        for k, ((plan, run), origin) in enumerate(zip(self.segments, self.origins)):
+            lines.append(f" segment {k + 1} ({origin}): {len(plan.steps)} steps, {len(run.steps)} run"
                          + (f", drifted: {run.reason}" if run.drifted else ""))
         return lines
 
@@ -51,29 +73,77 @@ def scene_at_state(scene: Scene, run: Execution, index: int) -> Scene:
                                source=f"{scene.source} (state after segment {index})")
 
 
-def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: int = 2,
+def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0) -> tuple[Step, ...] | None:
+    """`steps` (the rest of a plan, a pick first) with that pick re-aimed at its object's pose in
+    `scene` (the real state): the same grasp X_OG, a new grasping operation and transit from
+    `scene.q0`, and, if steps follow, a carrying motion from the new lift to the planned one.
+    None if the grasp is not valid there, would swap the fingers (the later steps hold the object
+    as planned), or a motion fails."""
+    pick, later = steps[0], steps[1:]
+    world = CollisionWorld(scene)
+    checker = OperationChecker(world)
+    poses = {o.name: o.X_WO for o in scene.objects}
+    world.set_arrangement(poses)
+    q_lift = pick.trajectory.q[-1]
+    op = checker.check_grasp(pick.object_name, pick.grasp, X_WO=poses[pick.object_name],
+                             q_ref=still_configuration(pick))
+    if not op.success or (later and op.grasp is not pick.grasp):
+        return None
+    motion = MotionSteps(world, checker, StageTimer(), motion_time_limit_s)
+    step = motion.pick_step(np.asarray(scene.q0, float), op, poses, q_rejoin=q_lift if later else None)
+    return None if step is None else (step, *later)
+
+
+def _beyond(record: StepRecord, config: ExecutionConfig) -> bool:
+    """Whether a placement went off plan by more than the final grasp's tolerance, or pushed
+    another object by more than the disturbance tolerance."""
+    pushed = any(d_m > config.disturbance_tol_m or d_deg > config.disturbance_tol_deg for _, d_m, d_deg in record.moved)
+    return pushed or record.position_error_m > config.grasp_tol_m or record.rotation_error_deg > config.grasp_tol_deg
+
+
+def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: int = 2, reaim: bool = True,
                         time_limit: float = 30.0, seed: int = 0, planner: PlannerConfig | None = None,
                         config: ExecutionConfig | None = None) -> ClosedLoopExecution:
-    """Run `plan`, re-planning (with `sampler`, `time_limit` per re-plan) after each drifted placement."""
+    """Run `plan`, re-aiming picks after placements that drift more than `REAIM_TOL` and re-planning
+    (with `sampler`, `time_limit` per re-plan) when that fails after a larger drift. Without
+    `reaim`, the run stops only for the larger drifts and re-plans (the closed loop until the
+    twelfth session); with `max_replans=0` too, it is the open-loop run."""
     config = config or ExecutionConfig()
-    watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, config.grasp_tol_m),
-                                   placement_tol_deg=min(config.placement_tol_deg, config.grasp_tol_deg))
+    stop_m, stop_deg = REAIM_TOL if reaim else (config.grasp_tol_m, config.grasp_tol_deg)
+    watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, stop_m),
+                                   placement_tol_deg=min(config.placement_tol_deg, stop_deg))
     segments: list[tuple[Plan, Execution]] = []
-    for k in range(max_replans + 1):
-        run = execute(plan, scene, seed=seed, config=dataclasses.replace(watchful, stop_on_drift=k < max_replans))
+    origins, origin = [], "planned"
+    while True:
+        last = len(segments) + 1 == MAX_SEGMENTS or (not reaim and origins.count("re-planned") >= max_replans)
+        run = execute(plan, scene, seed=seed, config=dataclasses.replace(watchful, stop_on_drift=not last))
         segments.append((plan, run))
+        origins.append(origin)
+
+        def outcome(success: bool, reason: str) -> ClosedLoopExecution:
+            return ClosedLoopExecution(success, reason, tuple(segments), tuple(origins))
+
         if not run.drifted:
-            return ClosedLoopExecution(run.success, run.reason, tuple(segments))
+            return outcome(run.success, run.reason)
+        rest = plan.steps[len(run.steps):]
         try:
-            scene = scene_at_state(scene, run, k + 1)
+            scene = scene_at_state(scene, run, len(segments))
+            steps = reaimed(rest, scene) if reaim and rest[0].kind == "pick" else None
+        except (SceneError, ValueError) as err:
+            return outcome(False, f"after '{run.reason}', the state could not be re-planned from: {err}")
+        if steps is not None:
+            plan, origin = dataclasses.replace(plan, steps=steps), "re-aimed"
+            continue
+        if origins.count("re-planned") >= max_replans or not _beyond(run.steps[-1], config):
+            plan, origin = dataclasses.replace(plan, steps=rest), "continued"
+            continue
+        try:
             plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed, config=planner)
         except (SceneError, ValueError) as err:
-            return ClosedLoopExecution(False, f"after '{run.reason}', the state could not be re-planned from: {err}",
-                                       tuple(segments))
+            return outcome(False, f"after '{run.reason}', the state could not be re-planned from: {err}")
         if not plan.success:
-            return ClosedLoopExecution(False, f"after '{run.reason}', re-planning failed: {plan.reason}",
-                                       tuple(segments))
-    raise AssertionError("unreachable: the last segment runs without stop_on_drift")
+            return outcome(False, f"after '{run.reason}', re-planning failed: {plan.reason}")
+        origin = "re-planned"
 
 
-__all__ = ["ClosedLoopExecution", "execute_closed_loop", "scene_at_state"]
+__all__ = ["REAIM_TOL", "ClosedLoopExecution", "execute_closed_loop", "reaimed", "scene_at_state"]

@@ -354,6 +354,13 @@ def _still_interval(step: Step) -> tuple[float, float]:
     return float(traj.times[k] - traj.times[0]), float(traj.times[k + 1] - traj.times[0])
 
 
+def still_configuration(step: Step) -> np.ndarray:
+    """The arm's configuration during the step's `_still_interval`: where the fingers close on the
+    object (pick) or let it go (place)."""
+    times = step.trajectory.times - step.trajectory.times[0]
+    return step.trajectory.q[int(np.searchsorted(times, _still_interval(step)[0] - 1e-9))]
+
+
 def _perturb(station: Station, context, scene: Scene, config: ExecutionConfig, seed: int) -> None:
     """Shift the resting objects' start poses by uniform xy noise of +-`pose_noise_m`."""
     if config.pose_noise_m <= 0.0:

@@ -60,7 +60,10 @@ class MotionSteps:
         q = np.array([trajectory.value(t).ravel() for t in times])
         return Trajectory(times - t0, q, np.full(len(times), opening))
 
-    def pick_step(self, q_from: np.ndarray, op: GraspOperation, poses: dict[str, np.ndarray]) -> Step | None:
+    def pick_step(self, q_from: np.ndarray, op: GraspOperation, poses: dict[str, np.ndarray],
+                  q_rejoin: np.ndarray | None = None) -> Step | None:
+        """With `q_rejoin`, the lift goes on, object in hand, to that configuration (where a plan's
+        later steps start: see `closed_loop.reaimed`)."""
         world = self.world
         with world.scoped():
             world.set_held(None)
@@ -71,8 +74,16 @@ class MotionSteps:
                 return None
             approach = self._line([op.q_pregrasp, op.q_grasp], op.approach_opening_m, self.config)
         close = _hold(op.q_grasp, op.approach_opening_m, op.grasp.width)
-        lift = self._line([op.q_grasp, op.q_lift], op.grasp.width, self.config.carrying())
-        return Step("pick", op.object_name, op.grasp, op.X_WO, Trajectory.concatenate([transit, approach, close, lift]))
+        parts = [transit, approach, close, self._line([op.q_grasp, op.q_lift], op.grasp.width, self.config.carrying())]
+        if q_rejoin is not None:
+            with world.scoped():
+                world.set_arrangement({n: X for n, X in poses.items() if n != op.object_name})
+                world.set_held(HeldObject(op.object_name, op.grasp))
+                rejoin = self._free(op.q_lift, q_rejoin, op.grasp.width, self.config.carrying())
+            if rejoin is None:
+                return None
+            parts.append(rejoin)
+        return Step("pick", op.object_name, op.grasp, op.X_WO, Trajectory.concatenate(parts))
 
     def place_step(self, q_from: np.ndarray, op: PlaceOperation, grasp: Grasp, parent: Node,
                    support: str) -> Step | None:

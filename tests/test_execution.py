@@ -15,7 +15,7 @@ from regrasp_tamp.execution import Execution, ExecutionConfig, GripperController
 from regrasp_tamp.placement import HeuristicSampler
 from regrasp_tamp.plan import Plan, Trajectory
 from regrasp_tamp.planner import solve_regrasp
-from regrasp_tamp.scene import Scene
+from regrasp_tamp.scene import Scene, SceneObject
 from regrasp_tamp.visualization import export_html
 
 # spoon_05 at rest on box_01, tipped 10 deg onto the box's edge, its handle over the edge.
@@ -162,6 +162,43 @@ def test_drift_stops_the_run_and_the_state_becomes_a_scene(teaser):
     for obj in state.objects:
         np.testing.assert_allclose(obj.X_WO, run.final_X_WO[obj.name])
     assert abs(state.object("spoon").X_WO[2, 3] - run.steps[0].X_WO_actual[2, 3]) < 1e-9
-    # Without re-plans the closed loop is the open-loop run.
-    once = execute_closed_loop(plan, scene, max_replans=0)
+    # Without re-aims and re-plans the closed loop is the open-loop run.
+    once = execute_closed_loop(plan, scene, max_replans=0, reaim=False)
     assert len(once.segments) == 1 and once.success == execute(plan, scene).success
+
+
+def test_a_reaimed_pick_starts_where_the_arm_is_grasps_the_real_pose_and_rejoins_the_plan(teaser):
+    from regrasp_tamp.closed_loop import reaimed
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.execution import still_configuration
+    from regrasp_tamp.grasping import X_OG_from_grasp
+
+    scene, plan = teaser
+    # The state after the first step (the spoon put down) had it come to rest 2 mm off along x_W.
+    place, planned = plan.steps[:2]
+    assert place.kind == "place" and planned.kind == "pick" and planned.object_name == place.object_name
+    real = place.X_WO.copy()
+    real[0, 3] += 0.002
+    state = dataclasses.replace(scene, q0=tuple(place.trajectory.q[-1]), objects=tuple(
+        SceneObject(o.name, o.asset, X_WO=real if o.name == place.object_name else o.X_WO) for o in scene.objects))
+    rest = plan.steps[1:]
+    steps = reaimed(rest, state)
+    assert steps is not None and len(steps) == len(rest)
+    pick = steps[0]
+    assert pick.kind == "pick" and pick.grasp is planned.grasp
+    np.testing.assert_allclose(pick.X_WO, real)
+    np.testing.assert_allclose(pick.trajectory.q[0], state.q0)
+    # The hand closes at the real pose with the planned grasp: G at X_WO X_OG while the arm is still.
+    X_WG = CollisionWorld(state).X_WG(still_configuration(pick))
+    np.testing.assert_allclose(X_WG[:3, 3], (real @ X_OG_from_grasp(pick.grasp))[:3, 3], atol=1e-3)
+    # With steps after it, the re-aimed pick carries the object on to the planned lift, where they start.
+    later = plan.steps[0]
+    joined = reaimed((planned, later), state)
+    assert joined is not None and joined[1] is later
+    np.testing.assert_allclose(joined[0].trajectory.q[-1], planned.trajectory.q[-1])
+    # The object out of reach (2 m along x_W): no re-aimed pick.
+    X_far = real.copy()
+    X_far[0, 3] += 2.0
+    far = dataclasses.replace(state, objects=tuple(dataclasses.replace(o, X_WO=X_far) if o.name == planned.object_name
+                                                   else o for o in state.objects))
+    assert reaimed(rest, far) is None
