@@ -480,7 +480,7 @@ class CollisionWorld:
 
 
 class GripperProbe:
-    """The open gripper alone, as a free body, among the scene's table and objects (a Drake
+    """The gripper alone (open, or at a given opening), as a free body, among the scene's table and objects (a Drake
     SceneGraph of the same shapes the collision checker uses): does it meet any of them with G at
     X_WG? The gripper's shape is the same in every arm configuration (and when G is flipped), so
     a grasp whose gripper collides can be rejected without IK."""
@@ -508,16 +508,18 @@ class GripperProbe:
         self._context = self._diagram.CreateDefaultContext()
         self._plant_context = plant.GetMyContextFromRoot(self._context)
         self._scene_graph_context = self._diagram.scene_graph().GetMyContextFromRoot(self._context)
-        for joint in GRIPPER_JOINTS:
-            plant.GetJointByName(joint, gripper).set_translation(self._plant_context, 0.5 * opening_m)
+        self._fingers = [plant.GetJointByName(joint, gripper) for joint in GRIPPER_JOINTS]
+        self._opening_m = opening_m
         self._base = plant.GetBodyByName("gripper_base", gripper)
         X_BG = plant.GetFrameByName("grasp_frame", gripper).GetFixedPoseInBodyFrame().GetAsMatrix4()
         self._X_GB = np.linalg.inv(X_BG)
 
-    def collides(self, X_WG: np.ndarray, arrangement: Mapping[str, np.ndarray]) -> bool:
-        """Does the gripper with G at X_WG meet the table or an object of `arrangement` (name -> X_WO;
-        the others are away)?"""
+    def collides(self, X_WG: np.ndarray, arrangement: Mapping[str, np.ndarray], opening_m: float | None = None) -> bool:
+        """Does the gripper with G at X_WG (fingers at `opening_m`, default the open hand) meet the
+        table or an object of `arrangement` (name -> X_WO; the others are away)?"""
         plant, context = self._plant, self._plant_context
+        for joint in self._fingers:
+            joint.set_translation(context, 0.5 * (self._opening_m if opening_m is None else opening_m))
         plant.SetFreeBodyPose(context, self._base, RigidTransform(X_WG @ self._X_GB))
         for name, body in self._bodies.items():
             X_WO = arrangement.get(name)

@@ -112,23 +112,27 @@ class GoalSteering:
         return found
 
     def seeded(self, node: Node, mover: str, grasp: Grasp, orientations_W: list[np.ndarray], support: str,
-               cloud: np.ndarray) -> list[Placement]:
-        """`mover`'s `seed_poses` on `support` (in `orientations_W`) where `grasp` passes its screen,
-        judged by the sampler: the `seed_proposals` best."""
+               cloud: np.ndarray, placing: bool = False) -> list[Placement]:
+        """`mover`'s `seed_poses` on `support` (in `orientations_W`) where `grasp` passes its screen
+        (picking it there, or with `placing` putting it there), judged by the sampler: the
+        `seed_proposals` best."""
         if self.config.seed_grid <= 0 or not orientations_W:
             return []
         with self.timer.time("nodes"):
             seeds = seed_poses(self.assets[mover], orientations_W, cloud, [(self.assets[support], node.poses[support])],
                                float(self.scene.X_WT[2, 3]), self.config.seed_yaws, self.config.seed_grid)
-        seeds = self._screened(node, mover, grasp, [Placement(mover, support, X, 1.0) for X in seeds])
+        seeds = self._screened(node, mover, grasp, [Placement(mover, support, X, 1.0) for X in seeds], placing)
         judged = self.placements.refined(mover, self.world_pose(node, mover), support, cloud, [p.X_WO for p in seeds])
         return judged[: self.config.seed_proposals]
 
-    def _screened(self, node: Node, mover: str, grasp: Grasp, placements: list[Placement]) -> list[Placement]:
-        """The placements of `mover` where `grasp` passes its screen (the hand empty)."""
+    def _screened(self, node: Node, mover: str, grasp: Grasp, placements: list[Placement],
+                  placing: bool = False) -> list[Placement]:
+        """The placements of `mover` where `grasp` passes its screen (the hand empty), or with
+        `placing` the placing screen (the hand closed on it clear of the rest, too)."""
+        screen = self.checker.screen_place if placing else self.checker.screen_grasp
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
-            return [p for p in placements if self.checker.screen_grasp(mover, grasp, p.X_WO) is None]
+            return [p for p in placements if screen(mover, grasp, p.X_WO) is None]
 
     def _with_target_at(self, node: Node, placement: Placement) -> Node:
         """A node (not in the graph) like `node` with the hand empty and the target at `placement`."""
@@ -138,14 +142,14 @@ class GoalSteering:
 
     def _bridge_grasps(self, root: Node, goals: list[Placement]) -> list[Grasp]:
         """The best `turn_grasps` of the target's near-centre-of-mass grasps that pass the cheap
-        screen at one of `goals`."""
+        placing screen at one of `goals` (they must put it down there)."""
         grasps = self.near_com_grasps(self.target)
         usable = np.zeros(len(grasps), bool)
         with self.timer.time("grasps"):
             for goal in goals:
                 self.set_world(self._with_target_at(root, goal), hand_empty=True)
                 for k in np.flatnonzero(~usable):
-                    usable[k] = self.checker.screen_grasp(self.target, grasps[k], goal.X_WO) is None
+                    usable[k] = self.checker.screen_place(self.target, grasps[k], goal.X_WO) is None
         return [g for g, ok in zip(grasps, usable) if ok][: self.config.turn_grasps]
 
     def bridges_to_goal(self, node: Node, placements: list[Placement]) -> list[bool]:

@@ -187,12 +187,13 @@ class OperationChecker:
         lower, upper = self._table
         return bool(np.any(np.all((corners > lower) & (corners < upper), axis=1)))
 
-    def gripper_collides(self, X_WG: np.ndarray, arrangement: dict[str, np.ndarray]) -> bool:
-        """Does the open gripper alone, with G at X_WG, meet the table or an object of `arrangement`?
-        (`GripperProbe`, built on first use; no IK.)"""
+    def gripper_collides(self, X_WG: np.ndarray, arrangement: dict[str, np.ndarray],
+                         opening_m: float | None = None) -> bool:
+        """Does the gripper alone (open, or at `opening_m`), with G at X_WG, meet the table or an
+        object of `arrangement`? (`GripperProbe`, built on first use; no IK.)"""
         if self._probe is None:
             self._probe = GripperProbe(self.world.scene, self.config.approach_opening_m)
-        return self._probe.collides(X_WG, arrangement)
+        return self._probe.collides(X_WG, arrangement, opening_m)
 
     # ---- helpers ---------------------------------------------------------------------------
 
@@ -307,6 +308,17 @@ class OperationChecker:
             world.set_gripper_opening(cfg.approach_opening_m)
             free = any(world.is_collision_free(q) for q in solutions)  # most pass with the first
         return None if free else OperationFailure.GRASP_IN_COLLISION
+
+    def screen_place(self, name: str, grasp: Grasp, X_WO: np.ndarray) -> OperationFailure | None:
+        """Cheap necessary test for `check_place`: `screen_grasp` (the open hand letting go), and the
+        hand still closed on the object (at the grasp's width) clear of everything else."""
+        failure = self.screen_grasp(name, grasp, X_WO)
+        if failure is not None:
+            return failure
+        others = {n: X for n, X in self.world.arrangement().items() if n != name}
+        if self.gripper_collides(X_WO @ X_OG_from_grasp(grasp), others, opening_m=grasp.width):
+            return OperationFailure.PLACE_IN_COLLISION
+        return None
 
     def valid_grasps(self, name: str, candidates: list[GraspCandidate] | tuple[GraspCandidate, ...], *,
                      max_valid: int = 10, max_checked: int | None = None, q_ref: np.ndarray | None = None,

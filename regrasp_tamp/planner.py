@@ -203,7 +203,8 @@ class _Search(TurnOverSteering, GoalSteering):
             return
         sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
         if node.held == mover and not support.startswith(TABLE) and self.steers_to_supports():
-            sampled += self.seeded(node, mover, node.held_grasp, [X[:3, :3] for X in views[1:]], support, cloud_or_xy)
+            sampled += self.seeded(node, mover, node.held_grasp, [X[:3, :3] for X in views[1:]], support, cloud_or_xy,
+                                   placing=True)
         taken = 0
         candidates = self.candidates(node, mover, sampled)
         if mover == self.target:
@@ -417,8 +418,8 @@ class _Search(TurnOverSteering, GoalSteering):
         return any(True for _ in self.usable_picks(node, mover, X_WO))
 
     def usable_picks(self, node: Node, mover: str, X_WO: np.ndarray) -> Iterator[GraspOperation]:
-        """The valid picks at this node whose grasp passes the screen at X_WO too, in order (the table
-        test first: it rejects most, at a fraction of the screen's cost)."""
+        """The valid picks at this node whose grasp passes the placing screen at X_WO too, in order
+        (the table test first: it rejects most, at a fraction of the screen's cost)."""
         for k, grasp in enumerate(self.pick_grasps(node, mover)):
             if time.perf_counter() > self.deadline:
                 return
@@ -426,7 +427,7 @@ class _Search(TurnOverSteering, GoalSteering):
                 if self.checker.gripper_in_table(X_WO @ self.X_OG(grasp)):
                     continue
                 self.set_world(node)
-                if self.checker.screen_grasp(mover, grasp, X_WO) is not None:
+                if self.checker.screen_place(mover, grasp, X_WO) is not None:
                     continue
             pick = self.pick(node, mover, k)
             if pick is not None:

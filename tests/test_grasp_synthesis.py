@@ -199,6 +199,30 @@ def test_gripper_probe_rejects_only_grasps_the_collision_checker_rejects(checker
     assert probed > 20 and agreed == probed
 
 
+def test_placing_screen_rejects_only_placements_the_full_check_rejects(checker):
+    """`screen_place` adds the hand closed on the object (at the grasp's width) to `screen_grasp`:
+    over the spoon's handle grasps at 36 approaches with the spoon set into the bowl and onto the
+    box, every placement it rejects where `screen_grasp` passes fails `check_place` (the fingers
+    in the support), and there are some."""
+    world = checker.world
+    X_start = world.object_pose("spoon")
+    extra = failed = 0
+    for other, dz in (("bowl", 0.03), ("box", 0.04)):
+        X_WO = X_start.copy()
+        X_WO[:3, 3] = world.object_pose(other)[:3, 3] + [0.0, 0.0, dz]
+        for x in (0.03, 0.06, 0.08):
+            p, _, q, _ = handle_contacts(x)
+            for d in approach_directions(p, q, 36):
+                grasp = Grasp(p, q, d)
+                if checker.screen_grasp("spoon", grasp, X_WO) is not None:
+                    continue
+                if checker.screen_place("spoon", grasp, X_WO) is not None:
+                    extra += 1
+                    op = checker.check_place("spoon", grasp, X_WO)
+                    failed += not op.success
+    assert extra > 5 and failed == extra
+
+
 def yaw_pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:
     X = np.eye(4)
     X[:2, :2] = [[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]]
