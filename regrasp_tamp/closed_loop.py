@@ -38,6 +38,7 @@ from regrasp_tamp.streams import StageTimer
 REAIM_TOL = (0.002, 2.0)  # m, deg: a placement this far off plan gets its next pick re-aimed
 MAX_SEGMENTS = 12  # a bound on stops; each re-aim is one pick further along, so plans never reach it
 
+
 @dataclass(frozen=True)
 class ClosedLoopExecution:
     """Every (plan, execution) segment run, how each segment's plan came about ("planned",

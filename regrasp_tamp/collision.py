@@ -480,10 +480,10 @@ class CollisionWorld:
 
 
 class GripperProbe:
-    """The gripper alone (open, or at a given opening), as a free body, among the scene's table and objects (a Drake
-    SceneGraph of the same shapes the collision checker uses): does it meet any of them with G at
-    X_WG? The gripper's shape is the same in every arm configuration (and when G is flipped), so
-    a grasp whose gripper collides can be rejected without IK."""
+    """The gripper alone (open, or at a given opening), as a free body, among the scene's table and
+    objects (a Drake SceneGraph of the same shapes the collision checker uses): does it meet any of
+    them with G at X_WG? The gripper's shape is the same in every arm configuration (and when G is
+    flipped), so a grasp whose gripper collides can be rejected without IK."""
 
     def __init__(self, scene: Scene, opening_m: float):
         from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
