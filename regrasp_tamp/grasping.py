@@ -19,7 +19,8 @@ def X_OG_from_grasp(grasp: Grasp) -> np.ndarray:
     z = grasp.d_O - np.dot(grasp.d_O, x) * x
     z /= np.linalg.norm(z)
     X = np.eye(4)
-    X[:3, :3] = np.stack([x, np.cross(z, x), z], axis=1)
+    X[:3, 0], X[:3, 2] = x, z
+    X[:3, 1] = z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]  # z x x
     X[:3, 3] = 0.5 * (grasp.p_Op + grasp.p_Oq)
     return X
 

@@ -115,18 +115,20 @@ def ur5_analytic_ik(X_DF: np.ndarray) -> np.ndarray:
     return np.array(solutions).reshape(-1, 6)
 
 
+_TURNS = np.arange(-3.0, 4.0)  # 2-pi turns tried per joint: closed-form angles lie well within 7 pi
+
+
 def wrap_into_box(q: np.ndarray, q_ref: np.ndarray, lower: np.ndarray = PLANNING_Q_LOWER,
-                  upper: np.ndarray = PLANNING_Q_UPPER) -> np.ndarray | None:
-    """The 2-pi equivalent of q inside [lower, upper] closest to q_ref, or None if a joint cannot fit."""
-    out = np.empty(6)
-    for i in range(6):
-        turns = np.arange(np.ceil((lower[i] - q[i]) / (2 * np.pi) - 1e-9),
-                          np.floor((upper[i] - q[i]) / (2 * np.pi) + 1e-9) + 1)
-        if len(turns) == 0:
-            return None
-        candidates = q[i] + 2 * np.pi * turns
-        out[i] = candidates[np.argmin(np.abs(candidates - q_ref[i]))]
-    return np.clip(out, lower, upper)
+                  upper: np.ndarray = PLANNING_Q_UPPER) -> np.ndarray:
+    """Per configuration of q (k, 6), its 2-pi equivalent inside [lower, upper] closest to q_ref;
+    the rows (m, 6), m <= k, of the configurations whose every joint fits."""
+    q = np.asarray(q, float).reshape(-1, 6)
+    candidates = q[:, :, None] + 2 * np.pi * _TURNS  # (k, 6, turns)
+    eps = 2 * np.pi * 1e-9
+    fits = (candidates >= lower[:, None] - eps) & (candidates <= upper[:, None] + eps)
+    distance = np.where(fits, np.abs(candidates - np.asarray(q_ref, float)[:, None]), np.inf)
+    best = np.take_along_axis(candidates, distance.argmin(axis=2)[:, :, None], axis=2)[:, :, 0]
+    return np.clip(best[fits.any(axis=2).all(axis=1)], lower, upper)
 
 
 def pose_error(X_a: np.ndarray, X_b: np.ndarray) -> tuple[float, float]:
@@ -163,8 +165,7 @@ class ArmIK:
         """Closed-form configurations (k, 6) inside the planning box reaching X_WG, nearest q_ref first."""
         q_ref = np.asarray(HOME_Q if q_ref is None else q_ref, float)
         X_DF = np.linalg.inv(self.world.X_W_dh) @ X_WG @ np.linalg.inv(self.world.X_flange_G)
-        wrapped = [w for w in (wrap_into_box(q, q_ref) for q in ur5_analytic_ik(X_DF)) if w is not None]
-        out = np.array(wrapped).reshape(-1, 6)
+        out = wrap_into_box(ur5_analytic_ik(X_DF), q_ref)
         out = out[np.all(np.abs(ur5_dh_forward_kinematics(out) - X_DF) <= 1e-6 + 1e-5 * np.abs(X_DF), axis=(1, 2))]
         return out[np.argsort(np.linalg.norm(out - q_ref, axis=1))] if len(out) else out
 

@@ -298,7 +298,8 @@ class OperationChecker:
             return OperationFailure.GRASP_IN_COLLISION
         if self.gripper_collides(X_WG, {**world.arrangement(), name: X_WO}):  # and the same shape
             return OperationFailure.GRASP_IN_COLLISION
-        X_flip = X_WO @ X_OG_from_grasp(_swapped(grasp))
+        X_flip = X_WG.copy()  # the fingers swapped: G turned by pi about its z axis
+        X_flip[:3, :2] *= -1.0
         solutions = np.concatenate([self.ik.analytic_solutions(X_WG), self.ik.analytic_solutions(X_flip)])
         if not len(solutions):
             return OperationFailure.UNREACHABLE
