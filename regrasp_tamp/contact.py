@@ -29,14 +29,6 @@ class Polytope:
     offsets: np.ndarray  # (F,)
     vertices: np.ndarray  # (V, 3)
 
-    @property
-    def xy_min(self) -> np.ndarray:
-        return self.vertices[:, :2].min(axis=0)
-
-    @property
-    def xy_max(self) -> np.ndarray:
-        return self.vertices[:, :2].max(axis=0)
-
 
 @functools.cache
 def asset_polytopes(asset_name: str) -> tuple[Polytope, ...]:
@@ -49,45 +41,100 @@ def asset_polytopes(asset_name: str) -> tuple[Polytope, ...]:
     return tuple(out)
 
 
-def _posed(asset_name: str, X_WO: np.ndarray) -> list[Polytope]:
-    R, p = X_WO[:3, :3], X_WO[:3, 3]
-    return [Polytope(P.normals @ R.T, P.offsets + P.normals @ R.T @ p, P.vertices @ R.T + p)
-            for P in asset_polytopes(asset_name)]
+@dataclass(frozen=True)
+class PolytopeSet:
+    """Convex parts as one array of faces and one of vertices, grouped by part: part k has the faces
+    from `face_starts[k]` and the vertices from `vertex_starts[k]` up to the next part's."""
+
+    normals: np.ndarray  # (T, 3), all parts' faces: n . x <= b inside
+    offsets: np.ndarray  # (T,)
+    face_starts: np.ndarray  # (P,)
+    vertices: np.ndarray  # (V, 3)
+    vertex_starts: np.ndarray  # (P,)
+
+    @property
+    def xy_min(self) -> np.ndarray:  # (P, 2)
+        return np.minimum.reduceat(self.vertices[:, :2], self.vertex_starts, axis=0)
+
+    @property
+    def xy_max(self) -> np.ndarray:
+        return np.maximum.reduceat(self.vertices[:, :2], self.vertex_starts, axis=0)
+
+
+def _stacked(sets: list[PolytopeSet]) -> PolytopeSet:
+    faces = np.cumsum([0] + [len(S.normals) for S in sets[:-1]])
+    vertices = np.cumsum([0] + [len(S.vertices) for S in sets[:-1]])
+    return PolytopeSet(np.concatenate([S.normals for S in sets]), np.concatenate([S.offsets for S in sets]),
+                       np.concatenate([S.face_starts + k for S, k in zip(sets, faces)]),
+                       np.concatenate([S.vertices for S in sets]),
+                       np.concatenate([S.vertex_starts + k for S, k in zip(sets, vertices)]))
+
+
+def _single(poly: Polytope) -> PolytopeSet:
+    return PolytopeSet(poly.normals, poly.offsets, np.zeros(1, int), poly.vertices, np.zeros(1, int))
+
+
+@functools.cache
+def _asset_set(asset_name: str) -> PolytopeSet:
+    return _stacked([_single(P) for P in asset_polytopes(asset_name)])
+
+
+def _posed(assets_at: list[tuple[str, np.ndarray]]) -> PolytopeSet | None:
+    """The convex parts of each asset at its pose X_WO, in W, as one set (None if there are none)."""
+    sets = []
+    for name, X_WO in assets_at:
+        S, R, p = _asset_set(name), X_WO[:3, :3], X_WO[:3, 3]
+        normals = S.normals @ R.T
+        sets.append(PolytopeSet(normals, S.offsets + normals @ p, S.face_starts, S.vertices @ R.T + p,
+                                S.vertex_starts))
+    return _stacked(sets) if sets else None
 
 
 def ray_hits(points: np.ndarray, u: np.ndarray, poly: Polytope) -> tuple[np.ndarray, np.ndarray]:
     """For rays p + t u (t >= 0 forward), the entry and exit parameters (t_in, t_out) through `poly`;
     t_in > t_out where the line misses it. A point inside has t_in < 0 < t_out."""
-    nu = poly.normals @ u  # (F,)
-    slack = poly.offsets[None, :] - points @ poly.normals.T  # (N, F): >= 0 on the inner side
+    n, F = len(points), len(poly.normals)
+    return _pair_hits(np.repeat(points, F, axis=0), np.tile(poly.normals, (n, 1)), np.tile(poly.offsets, n), u,
+                      np.arange(n) * F)
+
+
+def _pair_hits(points: np.ndarray, normals: np.ndarray, offsets: np.ndarray, u: np.ndarray,
+               pair_starts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`ray_hits` for (point, polytope) pairs, one row per face of the pair's polytope (the point
+    repeated), the pairs' rows contiguous from `pair_starts`: (t_in, t_out) per pair."""
+    slack = offsets - np.einsum("ij,ij->i", points, normals)  # >= 0 on the inner side
+    nu = normals @ u
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = slack / nu[None, :]
+        t = slack / nu
     entering, leaving, parallel = nu < -1e-12, nu > 1e-12, np.abs(nu) <= 1e-12
-    t_in = np.max(np.where(entering[None, :], t, -np.inf), axis=1)
-    t_out = np.min(np.where(leaving[None, :], t, np.inf), axis=1)
-    outside_parallel = np.any(parallel[None, :] & (slack < 0), axis=1)
-    t_in[outside_parallel] = np.inf
+    t_in = np.maximum.reduceat(np.where(entering, t, -np.inf), pair_starts)
+    t_out = np.minimum.reduceat(np.where(leaving, t, np.inf), pair_starts)
+    t_in[np.logical_or.reduceat(parallel & (slack < 0), pair_starts)] = np.inf
     return t_in, t_out
 
 
-def _moves(points: np.ndarray, u: np.ndarray, polys: list[Polytope]) -> tuple[float, float]:
+def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None) -> tuple[float, float]:
     """How far the points can move along the vertical u before entering a polytope (free), and how far
     they must move back along -u to leave every polytope they are inside (stuck); inf / 0 when none
-    applies. (A vertical line meets a polytope only within its xy bounds: only those points are cast.)"""
-    free, stuck = np.inf, 0.0
-    xy = points[:, :2]
-    for poly in polys:
-        near = np.all((xy >= poly.xy_min) & (xy <= poly.xy_max), axis=1)
-        if not near.any():
-            continue
-        t_in, t_out = ray_hits(points[near], u, poly)
-        hit = t_in <= t_out
-        ahead = hit & (t_in >= 0)
-        if ahead.any():
-            free = min(free, float(t_in[ahead].min()))
-        inside = hit & (t_in < 0) & (t_out > 0)
-        if inside.any():
-            stuck = max(stuck, float((-t_in[inside]).max()))
+    applies. A vertical line meets a polytope only within its xy bounds: only those (point, part)
+    pairs are cast, all at once."""
+    if polys is None:
+        return np.inf, 0.0
+    xy = points[:, None, :2]
+    point, part = np.nonzero(np.all((xy >= polys.xy_min[None]) & (xy <= polys.xy_max[None]), axis=2))
+    if not len(point):
+        return np.inf, 0.0
+    face_ends = np.append(polys.face_starts[1:], len(polys.normals))
+    counts = (face_ends - polys.face_starts)[part]
+    pair_starts = np.cumsum(counts) - counts
+    face = np.repeat(polys.face_starts[part] - pair_starts, counts) + np.arange(counts.sum())
+    t_in, t_out = _pair_hits(points[np.repeat(point, counts)], polys.normals[face], polys.offsets[face], u,
+                             pair_starts)
+    hit = t_in <= t_out
+    ahead = hit & (t_in >= 0)
+    inside = hit & (t_in < 0) & (t_out > 0)
+    free = float(t_in[ahead].min()) if ahead.any() else np.inf
+    stuck = float((-t_in[inside]).max()) if inside.any() else 0.0
     return free, stuck
 
 
@@ -95,13 +142,12 @@ def vertical_clearance(object_asset: str, X_WO: np.ndarray, others: list[tuple[s
                        table_z: float | None) -> tuple[float, float]:
     """(gap, depth) of the object at X_WO above everything else: `gap` how far it can drop along -z_W
     before touching (inf: nothing below), `depth` how far it must rise to clear what it is sunk into."""
-    mine = _posed(object_asset, X_WO)
-    mine_vertices = np.concatenate([P.vertices for P in mine])
-    theirs = [P for name, X in others for P in _posed(name, X)]
+    mine = _posed([(object_asset, X_WO)])
+    mine_vertices = mine.vertices
+    theirs = _posed(others)
     gap, depth = _moves(mine_vertices, DOWN, theirs)
-    if theirs:
-        their_vertices = np.concatenate([P.vertices for P in theirs])
-        gap_up, depth_up = _moves(their_vertices, -DOWN, mine)
+    if theirs is not None:
+        gap_up, depth_up = _moves(theirs.vertices, -DOWN, mine)
         gap, depth = min(gap, gap_up), max(depth, depth_up)
     if table_z is not None:
         above_table = float(mine_vertices[:, 2].min()) - table_z
