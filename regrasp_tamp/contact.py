@@ -142,15 +142,13 @@ def vertical_clearance(object_asset: str, X_WO: np.ndarray, others: list[tuple[s
                        table_z: float | None) -> tuple[float, float]:
     """(gap, depth) of the object at X_WO above everything else: `gap` how far it can drop along -z_W
     before touching (inf: nothing below), `depth` how far it must rise to clear what it is sunk into."""
-    mine = _posed([(object_asset, X_WO)])
-    mine_vertices = mine.vertices
-    theirs = _posed(others)
-    gap, depth = _moves(mine_vertices, DOWN, theirs)
+    mine, theirs = _posed([(object_asset, X_WO)]), _posed(others)
+    gap, depth = _moves(mine.vertices, DOWN, theirs)
     if theirs is not None:
         gap_up, depth_up = _moves(theirs.vertices, -DOWN, mine)
         gap, depth = min(gap, gap_up), max(depth, depth_up)
     if table_z is not None:
-        above_table = float(mine_vertices[:, 2].min()) - table_z
+        above_table = float(mine.vertices[:, 2].min()) - table_z
         if above_table >= 0.0:
             gap = min(gap, above_table)
         else:

@@ -57,3 +57,36 @@ def test_settle_refuses_long_drops_and_empty_space():
     spoon = _first("spoon")
     assert settle(spoon, _at(0.3), [], 0.0, max_shift_m=0.03) is None
     assert settle(spoon, _at(0.3), [], None) is None  # nothing below at all
+
+
+def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
+    """`vertical_clearance` casts every (vertex, nearby part) pair in one pass; the same gap and depth
+    come from `ray_hits` of every vertex through every part, one part at a time."""
+    from regrasp_tamp.contact import asset_polytopes
+
+    spoon, bowl = _first("spoon"), _first("bowl")
+    X_WB = _at(0.0)
+    rng = np.random.default_rng(3)
+    for k in range(12):
+        X = _at(rng.uniform(0.0, 0.06), x=0.4 + rng.uniform(-0.04, 0.04))
+        X[:3, :3] = trimesh.transformations.euler_matrix(*rng.uniform(-0.4, 0.4, 3))[:3, :3]
+        gap, depth = vertical_clearance(spoon, X, [(bowl, X_WB)], None)
+
+        def posed(name, X_WO):
+            R, p = X_WO[:3, :3], X_WO[:3, 3]
+            return [Polytope(P.normals @ R.T, P.offsets + P.normals @ R.T @ p, P.vertices @ R.T + p)
+                    for P in asset_polytopes(name)]
+
+        free, stuck = np.inf, 0.0
+        for points, u, polys in ((np.concatenate([P.vertices for P in posed(spoon, X)]), np.array([0, 0, -1.0]),
+                                  posed(bowl, X_WB)),
+                                 (np.concatenate([P.vertices for P in posed(bowl, X_WB)]), np.array([0, 0, 1.0]),
+                                  posed(spoon, X))):
+            for poly in polys:
+                t_in, t_out = ray_hits(points, u, poly)
+                hit = t_in <= t_out
+                if np.any(hit & (t_in >= 0)):
+                    free = min(free, t_in[hit & (t_in >= 0)].min())
+                if np.any(hit & (t_in < 0) & (t_out > 0)):
+                    stuck = max(stuck, (-t_in[hit & (t_in < 0) & (t_out > 0)]).max())
+        assert gap == pytest.approx(free, abs=1e-9) and depth == pytest.approx(stuck, abs=1e-9), k

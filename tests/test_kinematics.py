@@ -12,6 +12,7 @@ from regrasp_tamp.kinematics import (
     IkFailure,
     pose_error,
     ur5_analytic_ik,
+    wrap_into_box,
 )
 from regrasp_tamp.robot import HOME_Q, ur5_dh_forward_kinematics
 from regrasp_tamp.scene import Scene
@@ -130,3 +131,21 @@ def test_held_object_moves_with_the_gripper(world):
         assert len(held_object_hulls("spoon_05")) <= 4
     assert world.held is None and world.gripper_opening_m == pytest.approx(GRIPPER_MAX_OPENING_M)
     assert world.object_pose("spoon")[2, 3] == pytest.approx(0.0)
+
+
+def test_wrapping_into_the_joint_box_keeps_each_configuration_nearest_the_reference():
+    rng = np.random.default_rng(5)
+    q = rng.uniform(-4 * np.pi, 4 * np.pi, (200, 6))
+    q_ref = rng.uniform(PLANNING_Q_LOWER, PLANNING_Q_UPPER)
+    wrapped = wrap_into_box(q, q_ref)
+    turns = (wrapped[:, None, :] - q[None, :, :]) / (2 * np.pi)  # whole turns from the row it came from
+    source = np.flatnonzero(np.all(np.abs(turns - np.round(turns)) < 1e-9, axis=2).any(axis=0))
+    assert len(wrapped) == len(source) > 0
+    assert np.all((wrapped >= PLANNING_Q_LOWER) & (wrapped <= PLANNING_Q_UPPER))
+    for row in wrapped:  # no other 2-pi equivalent inside the box is nearer q_ref
+        for turn in (-1.0, 1.0):
+            other = row + 2 * np.pi * turn
+            inside = (other >= PLANNING_Q_LOWER) & (other <= PLANNING_Q_UPPER)
+            assert np.all(~inside | (np.abs(other - q_ref) >= np.abs(row - q_ref)))
+    # joint 2 at pi/2 has no 2-pi equivalent in its range [-pi, 0]: the configuration is dropped
+    assert len(wrap_into_box(np.array([[0.0, 0.5 * np.pi, 0, 0, 0, 0]]), np.zeros(6))) == 0
