@@ -56,7 +56,11 @@ class ProposalNet(nn.Module):
 
     def forward(self, object_xyz: torch.Tensor, support_xyz: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
         """object (B, N, 3), support (B, M, 3), noise (B, R, noise_dim) -> poses (B, R, 4, 4)."""
-        f = torch.cat([self.object_encoder(object_xyz), self.support_encoder(support_xyz)], dim=-1)
+        return self.decode(self.object_encoder(object_xyz), self.support_encoder(support_xyz), noise)
+
+    def decode(self, object_feature: torch.Tensor, support_feature: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
+        """Encoded clouds (B, feature) each and noise (B, R, noise_dim) -> poses (B, R, 4, 4)."""
+        f = torch.cat([object_feature, support_feature], dim=-1)
         R = noise.shape[1]
         joint = torch.cat([f.unsqueeze(1).expand(-1, R, -1), self.noise_mlp(noise)], dim=-1)
         return pose_6d_to_matrix(self.head(joint))

@@ -155,16 +155,19 @@ class PlacementSampler:
         turns = input_turns(obj_g, self.input_turns)  # (K, 4, 4) about the centred cloud's origin
         counts = np.full(len(turns), num_samples // len(turns))
         counts[: num_samples % len(turns)] += 1
+        turns, counts = turns[counts > 0], counts[counts > 0]
+        turned = [obj_g @ turn[:3, :3].T for turn in turns]
+        c_t = [cloud_centre(points) for points in turned]
+        # The support is encoded once and the turned object clouds together, then each turn decoded
+        # with its own noise (drawn in turn order, as one call per turn would draw it).
+        f_o = self.proposal.object_encoder(as_tensor(np.stack([p - c for p, c in zip(turned, c_t)])))
+        f_s = self.proposal.support_encoder(sup_g)
         T_parts = []
-        for turn, count in zip(turns, counts):
-            if count == 0:
-                continue
-            turned = obj_g @ turn[:3, :3].T
-            c_t = cloud_centre(turned)
+        for k, (turn, count) in enumerate(zip(turns, counts)):
             noise = torch.randn(1, int(count), pc.noise_dim, generator=generator)
             noise[:, 0] = 0.0  # each turn's first proposal is the generator's mode (z = 0)
-            T_net = self.proposal(as_tensor(turned - c_t).unsqueeze(0), sup_g, noise)[0].double()
-            T_parts.append(T_net @ torch.from_numpy(translation(-c_t) @ turn))
+            T_net = self.proposal.decode(f_o[k:k + 1], f_s, noise)[0].double()
+            T_parts.append(T_net @ torch.from_numpy(translation(-c_t[k]) @ turn))
         T = torch.cat(T_parts).float()
         timings["proposal"] = time.perf_counter() - start
         return self._judged(obj, sup, c_o, c_s, T, threshold, rng, generator, timings)
