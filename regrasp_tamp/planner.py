@@ -102,6 +102,7 @@ class _Search(TurnOverSteering, GoalSteering):
         self._resting: dict[str, list[np.ndarray]] = {}
         self._near_com: dict[str, list[Grasp]] = {}
         self._drake_verdicts: dict[int, bool] = {}
+        self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
@@ -316,20 +317,29 @@ class _Search(TurnOverSteering, GoalSteering):
         pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
         (`BulletOracle.recovers`). (The protocol lets a stable object move up to 3 cm / 30 deg: the
         rest pose, not the proposal, is where a later pick will find it.)"""
-        with self.timer.time("placement_check"):
-            obj, support_asset, X_WS = self.oracle_frame(node, placement)
-            result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO)
-            if not result.stable:
-                if (result.reason not in ("toppled", "slid", "not_settled")
-                        or result.object_translation_m > self.config.max_settle_shift_m):
-                    return None
-                result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
-                if not result.stable:
-                    return None
-            tilt = self.config.recovery_tilt_deg
-            if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
+        obj, support_asset, X_WS = self.oracle_frame(node, placement)
+        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
+        if key not in self._rest_poses:
+            with self.timer.time("placement_check"):
+                self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
+        X_WO = self._rest_poses[key]
+        return None if X_WO is None else Placement(placement.object_name, placement.support, X_WO, placement.score)
+
+    def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
+        """`certified`'s physics checks of the object proposed at X_WO on a support at X_WS (the
+        oracle sees these two bodies only, so the search's nodes that share them share the verdict)."""
+        result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ X_WO)
+        if not result.stable:
+            if (result.reason not in ("toppled", "slid", "not_settled")
+                    or result.object_translation_m > self.config.max_settle_shift_m):
                 return None
-            return Placement(placement.object_name, placement.support, X_WS @ result.X_SO_rest, placement.score)
+            result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
+            if not result.stable:
+                return None
+        tilt = self.config.recovery_tilt_deg
+        if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
+            return None
+        return X_WS @ result.X_SO_rest
 
     def oracle_frame(self, node: Node, placement: Placement):
         """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
