@@ -279,7 +279,8 @@ class _Search(TurnOverSteering, GoalSteering):
     def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
         about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
-        first), then (for the target, when no resting face leads to a goal) by whether a grasp that puts
+        first; the target grasp counts as failing on a table face the face graph rules out,
+        `on_non_goal_face`), then (for the target, when no resting face leads to a goal) by whether a grasp that puts
         it down at a goal on a support can take it there (`GoalSteering`), then by how far the
         target's resting face is from a goal face, then by score."""
         with self.timer.time("nodes"):
@@ -302,6 +303,7 @@ class _Search(TurnOverSteering, GoalSteering):
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
             fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
+        fails = [(*f[:-1], f[-1] or off) for f, off in zip(fails, self.on_non_goal_face(mover, out))]
         to_goal = self.faces_to_goal(node, mover, out)
         bridges = [False] * len(out)
         if mover == self.target and self.steers_to_supports():

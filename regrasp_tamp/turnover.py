@@ -232,6 +232,18 @@ class TurnOverSteering:
         faces = [self.resting_face(mover, p.X_WO) if p.support.startswith(TABLE) else None for p in placements]
         return [now if k is None else float(to_goal[k]) for k in faces]
 
+    def on_non_goal_face(self, mover: str, placements: list[Placement]) -> list[bool]:
+        """Per placement: is it the target, in a `turning` search, resting on one of its table faces
+        where the face graph found the target grasp no use (`TurnGraph.goal_ok`)? The grasp's cheap
+        screen may still pass there at some turn, but such a placement is no goal to rank first: on
+        bench_06 the hammer's start face passed it at 40 placements per table spot, whose failed goal
+        tests used up each spot's placements before those on the face one step from the goal."""
+        if mover != self.target or not self.turning:
+            return [False] * len(placements)
+        goal_ok = self.turn_graph(mover).goal_ok
+        faces = [self.resting_face(mover, p.X_WO) if p.support.startswith(TABLE) else None for p in placements]
+        return [k is not None and not goal_ok[k] for k in faces]
+
 
 def yaw_turns(X_WO: np.ndarray, p_OScm: np.ndarray, num: int) -> list[np.ndarray]:
     """X_WO and its turns by 2 pi k / num about the vertical line through the centre of mass p_OScm."""
