@@ -123,3 +123,61 @@ def test_the_search_does_not_steer_when_no_face_leads_to_a_goal(teaser_path):
     graph = search.turn_graph(scene.target_object)
     assert not graph.goal_ok.any() and not search.turning
     assert search.faces_to_goal(root, scene.target_object, []) == []
+
+
+def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goals():
+    """bench_06: on the hammer's start face the target grasp passes its cheap screen at some turns
+    about the vertical, but the face graph rules the face out (`goal_ok`); ranked as possible goals,
+    such placements used up every table spot's placements before those on the face one step from the
+    goal. They now rank by their face's distance to the goal like any other."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    graph = search.turn_graph(target)
+    faces = search._faces[target]
+    start = search.resting_face(target, root.poses[target])
+    near = search.next_faces(root, target)[0]
+    goal = int(np.flatnonzero(graph.goal_ok)[0])
+    on = [Placement(target, f"{TABLE}@0", faces[k], 0.9) for k in (start, near, goal)]
+    assert search.on_non_goal_face(target, on + [Placement(target, "mug_1", faces[start], 0.9)]) == \
+        [True, True, False, False]
+    ranked = search.candidates(root, target, on[:2])
+    ranked_faces = [search.resting_face(target, p.X_WO) for p in ranked]
+    assert set(ranked_faces) == {start, near}
+    search.set_world(root, hand_empty=True)
+    assert any(search.checker.screen_grasp(target, scene.target_grasp, p.X_WO) is None
+               for p, k in zip(ranked, ranked_faces) if k == start)  # the screen alone would rank these first
+    assert max(i for i, k in enumerate(ranked_faces) if k == near) < min(i for i, k in enumerate(ranked_faces)
+                                                                          if k == start)
+
+
+def test_a_placements_physics_checks_are_shared_by_the_nodes_that_share_its_support(monkeypatch):
+    """The oracle sees the object and its support only: at another node where the support stands where
+    it did, the same proposal gets the same verdict without simulating it again."""
+    from regrasp_tamp import stability
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    search.turn_graph(target)
+    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    X_WO[2, 3] += 0.003
+    oracle, calls = stability.bullet_oracle(), []
+    check = oracle.check
+    monkeypatch.setattr(oracle, "check", lambda *a, **k: calls.append(a) or check(*a, **k))
+    first = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    assert first is not None and calls
+    moved = dict(root.poses)
+    moved["mug_1"] = moved["mug_1"].copy()
+    moved["mug_1"][1, 3] += 0.05
+    child = search.add_node(moved, root.id, 1, supports=root.supports)
+    n = len(calls)
+    again = search.certified(child, Placement(target, f"{TABLE}@1", X_WO, 0.5))
+    assert len(calls) == n and np.array_equal(again.X_WO, first.X_WO) and again.score == 0.5
+    elsewhere = X_WO.copy()
+    elsewhere[0, 3] += 0.01
+    search.certified(child, Placement(target, f"{TABLE}@1", elsewhere, 0.5))
+    assert len(calls) > n
