@@ -35,6 +35,7 @@ from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability import bullet_oracle, pose_change
+from regrasp_tamp.stability_drake import drake_oracle
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
@@ -355,14 +356,12 @@ class _Search(TurnOverSteering, GoalSteering):
     def holds_in_drake(self, edge: Edge) -> bool:
         """Whether Drake's hydroelastic physics (the engine plans are executed in) agrees with the
         edge's placement: the protocol passes there too and the object comes to rest within
-        `drake_agreement` of the planned pose (~1 s a check, so only for a candidate plan's edges)."""
+        `drake_agreement` of the planned pose (~0.5 s a check, so only for a candidate plan's edges)."""
         if edge.child not in self._drake_verdicts:
-            from regrasp_tamp.stability_drake import DrakeOracle
-
             with self.timer.time("placement_check"):
                 obj, support_asset, X_WS = self.oracle_frame(self.nodes[edge.parent], edge.placement)
                 X_SO = np.linalg.inv(X_WS) @ edge.placement.X_WO
-                result = DrakeOracle().check(obj, support_asset, X_SO)
+                result = drake_oracle().check(obj, support_asset, X_SO)
                 shift_m, turn_deg = pose_change(X_SO, result.X_SO_rest)
                 tol_m, tol_deg = self.config.drake_agreement
             self._drake_verdicts[edge.child] = result.stable and shift_m <= tol_m and turn_deg <= tol_deg

@@ -343,7 +343,7 @@ def check_placement(object_name: str, support_name: str, X_SO: np.ndarray, *, en
     if engine == "bullet":
         return bullet_oracle().check(obj, support, X_SO, dynamics)
     if engine == "drake":
-        from regrasp_tamp.stability_drake import DrakeOracle
+        from regrasp_tamp.stability_drake import drake_oracle
 
-        return DrakeOracle().check(obj, support, X_SO, dynamics)
+        return drake_oracle().check(obj, support, X_SO, dynamics)
     raise ValueError(f"unknown engine '{engine}' (use bullet or drake)")

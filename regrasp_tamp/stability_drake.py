@@ -1,11 +1,13 @@
 """The stability oracle's protocol in Drake (hydroelastic contact), the engine the robot executes in.
 
-Used to measure how far the PyBullet labels can be trusted (`benchmarks/bench_oracle.py`); only
-nominal dynamics are supported here.
+Used to measure how far the PyBullet labels can be trusted (`benchmarks/bench_oracle.py`) and by the
+planner to check a candidate plan's placements in the physics it will be executed in
+(`PlannerConfig.drake_check_plans`); only nominal dynamics are supported here.
 """
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,53 +31,68 @@ class DrakeOracleConfig:
 
 
 class DrakeOracle:
+    """The protocol in Drake. Each (object, support) pair's diagram is built once, and each
+    support's settled pose on the table found once; every trial then runs in a fresh context."""
+
     def __init__(self, config: OracleConfig | None = None, drake_config: DrakeOracleConfig | None = None):
         self.config = config or OracleConfig()
         self.drake_config = drake_config or DrakeOracleConfig()
+        self._diagrams: dict[tuple[str, str | None], tuple] = {}
+        self._settled: dict[str, np.ndarray] = {}
 
-    def _build(self, obj: Asset, support: Asset | None):
-        d = self.drake_config
-        builder = DiagramBuilder()
-        plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
-            time_step=d.time_step_s, contact_model=d.contact_model,
-            discrete_contact_approximation=d.discrete_contact_approximation), builder)
-        parser = Parser(plant)
-        parser.SetAutoRenaming(True)
-        parser.AddModels(str(SDF_DIR / "table.sdf"))
-        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table_top"))
-        object_model = parser.AddModels(str(asset_sdf(obj)))[0]
-        support_model = parser.AddModels(str(asset_sdf(support)))[0] if support is not None else None
-        plant.Finalize()
-        diagram = builder.Build()
-        object_body = plant.GetBodyByName(obj.name, object_model)
-        support_body = plant.GetBodyByName(support.name, support_model) if support is not None else None
-        return diagram, plant, scene_graph, object_body, support_body
+    def _build(self, obj: Asset | None, support: Asset | None):
+        """(diagram, plant, scene graph, object body, support body) on the table; None for a body left out."""
+        key = (obj.name if obj is not None else None, support.name if support is not None else None)
+        if key not in self._diagrams:
+            d = self.drake_config
+            builder = DiagramBuilder()
+            plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+                time_step=d.time_step_s, contact_model=d.contact_model,
+                discrete_contact_approximation=d.discrete_contact_approximation), builder)
+            parser = Parser(plant)
+            parser.SetAutoRenaming(True)
+            parser.AddModels(str(SDF_DIR / "table.sdf"))
+            plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table_top"))
+            object_model = parser.AddModels(str(asset_sdf(obj)))[0] if obj is not None else None
+            support_model = parser.AddModels(str(asset_sdf(support)))[0] if support is not None else None
+            plant.Finalize()
+            diagram = builder.Build()
+            object_body = plant.GetBodyByName(obj.name, object_model) if obj is not None else None
+            support_body = plant.GetBodyByName(support.name, support_model) if support is not None else None
+            self._diagrams[key] = (diagram, plant, scene_graph, object_body, support_body)
+        return self._diagrams[key]
+
+    def settled_support_pose(self, support: Asset) -> np.ndarray:
+        """X_WS of the support after it settles on the table from its canonical pose (found once)."""
+        if support.name not in self._settled:
+            diagram, plant, _, _, support_body = self._build(None, support)
+            context = diagram.CreateDefaultContext()
+            plant_context = plant.GetMyContextFromRoot(context)
+            plant.SetFreeBodyPose(plant_context, support_body, RigidTransform())
+            self._run(Simulator(diagram, context), plant, plant_context, support_body)
+            self._settled[support.name] = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
+        return self._settled[support.name]
 
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
               dynamics: Dynamics = NOMINAL) -> StabilityResult:
         if dynamics != NOMINAL:
             raise ValueError("the Drake oracle runs nominal dynamics only")
         c = self.config
-        diagram, plant, scene_graph, object_body, support_body = self._build(obj, support)
-        context = diagram.CreateDefaultContext()
-        plant_context = plant.GetMyContextFromRoot(context)
-        simulator = Simulator(diagram, context)
-        X_WS = np.eye(4)
-        if support_body is not None:
-            plant.SetFreeBodyPose(plant_context, object_body, RigidTransform([5.0, 5.0, 5.0]))
-            object_body.Lock(plant_context)
-            plant.SetFreeBodyPose(plant_context, support_body, RigidTransform())
-            self._run(simulator, plant, plant_context, support_body)
-            object_body.Unlock(plant_context)
-            X_WS = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
+        X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
         X_WO_target = X_WS @ X_SO
         X_WO_start = X_WO_target.copy()
         X_WO_start[2, 3] += c.raise_m
+        diagram, plant, scene_graph, object_body, support_body = self._build(obj, support)
+        context = diagram.CreateDefaultContext()
+        plant_context = plant.GetMyContextFromRoot(context)
+        if support_body is not None:
+            plant.SetFreeBodyPose(plant_context, support_body, RigidTransform(X_WS))
         plant.SetFreeBodyPose(plant_context, object_body, RigidTransform(X_WO_start))
+        simulator = Simulator(diagram, context)
         depth = self._penetration(plant, scene_graph, plant_context, object_body)
         if depth > c.penetration_tol_m:
             return StabilityResult(False, "penetration", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
-        start = context.get_time()
+        start = simulator.get_context().get_time()
         settled = self._run(simulator, plant, plant_context, object_body)
         X_WO_rest = object_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
         X_WS_rest = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4() if support_body is not None else X_WS
@@ -85,7 +102,7 @@ class DrakeOracle:
         stable, reason, dp, dth, sp, sth = verdict(c, X_WO_target, X_WO_rest, X_WS, X_WS_rest, on_support, on_ground,
                                                    settled, support_body is not None)
         return StabilityResult(stable, reason, np.linalg.inv(X_WS_rest) @ X_WO_rest, np.zeros((0, 3)), dp, dth, sp,
-                               sth, context.get_time() - start)
+                               sth, simulator.get_context().get_time() - start)
 
     def _run(self, simulator, plant, plant_context, body) -> bool:
         c, d = self.config, self.drake_config
@@ -126,3 +143,9 @@ class DrakeOracle:
                 other = pair.id_B if pair.id_A in own else pair.id_A
                 touching.add(int(plant.GetBodyFromFrameId(inspector.GetFrameId(other)).index()))
         return touching
+
+
+@functools.cache
+def drake_oracle() -> DrakeOracle:
+    """The process's shared Drake oracle (its diagrams and settled supports are kept)."""
+    return DrakeOracle()

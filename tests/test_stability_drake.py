@@ -1,0 +1,29 @@
+"""The protocol in Drake (the engine plans run in): verdicts, and trials that reuse one diagram."""
+
+import numpy as np
+
+from regrasp_tamp.assets import get_asset
+from regrasp_tamp.stability import pose_change
+from regrasp_tamp.stability_drake import DrakeOracle
+
+
+def test_drake_trials_on_one_diagram_give_the_verdicts_of_fresh_oracles():
+    spoon, bowl = get_asset("spoon_00"), get_asset("bowl_00")
+    shared = DrakeOracle()
+    X_SO = np.eye(4)
+    X_SO[2, 3] = bowl.extents_m[2] + 0.05  # released 5 cm above the rim: falls into the bowl, but too far
+    inside = np.eye(4)
+    inside[2, 3] = 0.02
+    for pose in (X_SO, inside, X_SO):
+        fresh = DrakeOracle().check(spoon, bowl, pose)
+        reused = shared.check(spoon, bowl, pose)
+        assert (reused.stable, reused.reason) == (fresh.stable, fresh.reason)
+        assert max(pose_change(fresh.X_SO_rest, reused.X_SO_rest)) < 1e-6
+    assert not shared.check(spoon, bowl, X_SO).stable
+    assert len(shared._diagrams) == 2  # the pair's and the bowl's alone (to settle it once)
+
+
+def test_a_fork_lying_on_the_table_is_stable_in_drake():
+    fork = get_asset("fork_00")
+    result = DrakeOracle().check(fork, None, np.eye(4))
+    assert result.stable and result.reason == "stable" and result.object_translation_m < 0.005
