@@ -24,6 +24,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.certification import PhysicsCertification
 from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
 from regrasp_tamp.goal_steering import GoalSteering
@@ -34,8 +35,6 @@ from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOpera
 from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
-from regrasp_tamp.stability import bullet_oracle, pose_change
-from regrasp_tamp.stability_drake import drake_oracle
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
@@ -82,7 +81,7 @@ class Edge:
     place: PlaceOperation
 
 
-class _Search(TurnOverSteering, GoalSteering):
+class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
     """One planning query's graph, streams and bookkeeping."""
 
     def __init__(self, scene: Scene, sampler, config: PlannerConfig, seed: int, deadline: float,
@@ -102,12 +101,11 @@ class _Search(TurnOverSteering, GoalSteering):
         self._X_OG: dict[int, tuple[Grasp, np.ndarray]] = {}  # id(grasp) -> (grasp, X_OG); the grasp keeps its id
         self._resting: dict[str, list[np.ndarray]] = {}
         self._near_com: dict[str, list[Grasp]] = {}
-        self._drake_verdicts: dict[int, bool] = {}
-        self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
         self.expanded = 0
         self.assets = {o.name: o.asset for o in scene.objects}
         self.radius = {o.name: 0.5 * float(np.linalg.norm(get_asset(o.asset).extents_m[:2])) for o in scene.objects}
         self.target = scene.target_object
+        self.init_certification()
         self.init_turn_overs()
         self.init_goal_steering()
 
@@ -313,60 +311,6 @@ class _Search(TurnOverSteering, GoalSteering):
         order = sorted(range(len(out)), key=lambda k: (*fails[k], not bridges[k], to_goal[k], -out[k].score))
         return [out[k] for k in order]
 
-    def certified(self, node: Node, placement: Placement) -> Placement | None:
-        """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
-        the scene's models), if it passes the protocol; a proposal that fails it by settling on the
-        same support nearby (a tilted proposal that falls flat) gets a second check from its resting
-        pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
-        (`BulletOracle.recovers`). (The protocol lets a stable object move up to 3 cm / 30 deg: the
-        rest pose, not the proposal, is where a later pick will find it.)"""
-        obj, support_asset, X_WS = self.oracle_frame(node, placement)
-        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
-        if key not in self._rest_poses:
-            with self.timer.time("placement_check"):
-                self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
-        X_WO = self._rest_poses[key]
-        return None if X_WO is None else Placement(placement.object_name, placement.support, X_WO, placement.score)
-
-    def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
-        """`certified`'s physics checks of the object proposed at X_WO on a support at X_WS (the
-        oracle sees these two bodies only, so the search's nodes that share them share the verdict)."""
-        result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ X_WO)
-        if not result.stable:
-            if (result.reason not in ("toppled", "slid", "not_settled")
-                    or result.object_translation_m > self.config.max_settle_shift_m):
-                return None
-            result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
-            if not result.stable:
-                return None
-        tilt = self.config.recovery_tilt_deg
-        if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
-            return None
-        return X_WS @ result.X_SO_rest
-
-    def oracle_frame(self, node: Node, placement: Placement):
-        """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
-        support = placement.support.split("@")[0]
-        if support == TABLE:
-            X_WS = np.eye(4)
-            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
-            return get_asset(self.assets[placement.object_name]), None, X_WS
-        return get_asset(self.assets[placement.object_name]), get_asset(self.assets[support]), node.poses[support]
-
-    def holds_in_drake(self, edge: Edge) -> bool:
-        """Whether Drake's hydroelastic physics (the engine plans are executed in) agrees with the
-        edge's placement: the protocol passes there too and the object comes to rest within
-        `drake_agreement` of the planned pose (~0.5 s a check, so only for a candidate plan's edges)."""
-        if edge.child not in self._drake_verdicts:
-            with self.timer.time("placement_check"):
-                obj, support_asset, X_WS = self.oracle_frame(self.nodes[edge.parent], edge.placement)
-                X_SO = np.linalg.inv(X_WS) @ edge.placement.X_WO
-                result = drake_oracle().check(obj, support_asset, X_SO)
-                shift_m, turn_deg = pose_change(X_SO, result.X_SO_rest)
-                tol_m, tol_deg = self.config.drake_agreement
-            self._drake_verdicts[edge.child] = result.stable and shift_m <= tol_m and turn_deg <= tol_deg
-        return self._drake_verdicts[edge.child]
-
     def world_pose(self, node: Node, name: str) -> np.ndarray:
         """Where `name` is at this node (the held object: in the hand at the start configuration)."""
         return self.placements.observed[name] if node.held == name else node.poses[name]
@@ -475,7 +419,8 @@ class _Search(TurnOverSteering, GoalSteering):
         steps: list[Step] = []
         if self.config.drake_check_plans:
             for child in path[1:]:
-                if not self.holds_in_drake(self.edges[child.id]):
+                edge = self.edges[child.id]
+                if not self.holds_in_drake(self.nodes[edge.parent], child.id, edge.placement):
                     self.dead.add(child.id)
                     return None
         for parent, child in zip(path[:-1], path[1:]):

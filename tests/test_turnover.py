@@ -181,3 +181,22 @@ def test_a_placements_physics_checks_are_shared_by_the_nodes_that_share_its_supp
     elsewhere[0, 3] += 0.01
     search.certified(child, Placement(target, f"{TABLE}@1", elsewhere, 0.5))
     assert len(calls) > n
+
+
+def test_a_placement_holds_in_drake_where_drake_brings_it_to_rest_there():
+    """`holds_in_drake` (a candidate plan's placements, with `drake_check_plans`): a face of the
+    target resting on the table holds; the same pose 4 cm up is where it would fall from, not rest."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    search.turn_graph(target)
+    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    X_WO[2, 3] += 0.002
+    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    assert resting is not None and search.holds_in_drake(root, 1, resting)
+    lifted = resting.X_WO.copy()
+    lifted[2, 3] += 0.04
+    assert not search.holds_in_drake(root, 2, Placement(target, f"{TABLE}@0", lifted, 0.9))
+    assert search.holds_in_drake(root, 1, Placement(target, f"{TABLE}@0", lifted, 0.9))  # a child's verdict is kept

@@ -1,0 +1,83 @@
+"""The part of the planner's search that certifies placements in physics.
+
+Every placement the search builds an edge to is first checked with the dataset's PyBullet protocol
+on the scene's models (`certified`: moved to where physics brings it to rest, or dropped); the
+verdicts are shared by the nodes where the same two bodies meet in the same poses. A candidate
+plan's placements may also have to hold in Drake, the engine plans are executed in
+(`holds_in_drake`, `PlannerConfig.drake_check_plans`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.plan import TABLE, Node, Placement
+from regrasp_tamp.stability import bullet_oracle, pose_change
+from regrasp_tamp.stability_drake import drake_oracle
+
+
+class PhysicsCertification:
+    """Mixed into the search, which provides `scene`, `config`, `assets` and `timer`."""
+
+    def init_certification(self) -> None:
+        self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
+        self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
+
+    def certified(self, node: Node, placement: Placement) -> Placement | None:
+        """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
+        the scene's models), if it passes the protocol; a proposal that fails it by settling on the
+        same support nearby (a tilted proposal that falls flat) gets a second check from its resting
+        pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
+        (`BulletOracle.recovers`). (The protocol lets a stable object move up to 3 cm / 30 deg: the
+        rest pose, not the proposal, is where a later pick will find it.)"""
+        obj, support_asset, X_WS = self.oracle_frame(node, placement)
+        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
+        if key not in self._rest_poses:
+            with self.timer.time("placement_check"):
+                self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
+        X_WO = self._rest_poses[key]
+        return None if X_WO is None else Placement(placement.object_name, placement.support, X_WO, placement.score)
+
+    def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
+        """`certified`'s physics checks of the object proposed at X_WO on a support at X_WS (the
+        oracle sees these two bodies only, so the search's nodes that share them share the verdict)."""
+        result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ X_WO)
+        if not result.stable:
+            if (result.reason not in ("toppled", "slid", "not_settled")
+                    or result.object_translation_m > self.config.max_settle_shift_m):
+                return None
+            result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
+            if not result.stable:
+                return None
+        tilt = self.config.recovery_tilt_deg
+        if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
+            return None
+        return X_WS @ result.X_SO_rest
+
+    def oracle_frame(self, node: Node, placement: Placement):
+        """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
+        support = placement.support.split("@")[0]
+        if support == TABLE:
+            X_WS = np.eye(4)
+            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
+            return get_asset(self.assets[placement.object_name]), None, X_WS
+        return get_asset(self.assets[placement.object_name]), get_asset(self.assets[support]), node.poses[support]
+
+    def holds_in_drake(self, parent: Node, child_id: int, placement: Placement) -> bool:
+        """Whether Drake's hydroelastic physics (the engine plans are executed in) agrees with the
+        placement that made child `child_id` from `parent`: the protocol passes there too and the
+        object comes to rest within `drake_agreement` of the planned pose (~0.5 s a check, so only
+        for a candidate plan's edges; kept per child)."""
+        if child_id not in self._drake_verdicts:
+            with self.timer.time("placement_check"):
+                obj, support_asset, X_WS = self.oracle_frame(parent, placement)
+                X_SO = np.linalg.inv(X_WS) @ placement.X_WO
+                result = drake_oracle().check(obj, support_asset, X_SO)
+                shift_m, turn_deg = pose_change(X_SO, result.X_SO_rest)
+                tol_m, tol_deg = self.config.drake_agreement
+            self._drake_verdicts[child_id] = result.stable and shift_m <= tol_m and turn_deg <= tol_deg
+        return self._drake_verdicts[child_id]
+
+
+__all__ = ["PhysicsCertification"]
