@@ -37,7 +37,7 @@ class DrakeOracle:
     def __init__(self, config: OracleConfig | None = None, drake_config: DrakeOracleConfig | None = None):
         self.config = config or OracleConfig()
         self.drake_config = drake_config or DrakeOracleConfig()
-        self._diagrams: dict[tuple[str, str | None], tuple] = {}
+        self._diagrams: dict[tuple[str | None, str | None], tuple] = {}
         self._settled: dict[str, np.ndarray] = {}
 
     def _build(self, obj: Asset | None, support: Asset | None):
