@@ -169,7 +169,8 @@ def cmd_datagen(args) -> int:
     from regrasp_tamp.datagen import generate_dataset
 
     start = time.time()
-    dataset = generate_dataset(args.split, args.out, workers=args.workers, limit=args.limit, seed=args.seed)
+    dataset = generate_dataset(args.split, args.out, workers=args.workers, limit=args.limit, seed=args.seed,
+                               stride=args.stride)
     total = dataset.stats()["total"]
     print(f"{args.split}: {len(dataset.pairs)} pairs, {total['stable']} stable and {total['unstable']} unstable "
           f"poses in {args.out} ({time.time() - start:.0f} s)")
@@ -442,6 +443,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", help="dataset folder (resumes if it exists)")
     p.add_argument("--workers", type=int, default=2, help="parallel worker processes (default 2)")
     p.add_argument("--limit", type=int, metavar="K", help="only the first K pairs (quick runs)")
+    p.add_argument("--stride", type=int, default=1, metavar="S", help="every S-th pair only (a spread subset)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--stats", metavar="DIR", help="print counts per pair and label of an existing dataset")
     p.add_argument("--json", action="store_true", help="with --stats: print JSON")
@@ -525,8 +527,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--split", choices=("train", "test"), default="test")
     p.add_argument("--data", metavar="DIR", help="dataset folder (default data/SPLIT)")
     p.add_argument("--methods", default="learned,random,heuristic,analytic",
-                   help="comma-separated: learned, learned-no-cem, learned-paper-cem, learned-turns, random, "
-                        "heuristic, analytic")
+                   help="comma-separated: learned, learned-no-clearance, learned-no-cem, learned-paper-cem, "
+                        "learned-turns, random, heuristic, analytic")
     p.add_argument("--limit", type=int, metavar="N", help="only the first N pairs")
     p.add_argument("--point-noise-mm", type=float, default=0.0, help="Gaussian noise on both clouds (mm)")
     p.add_argument("--mask-error-mm", type=float, default=0.0,

@@ -186,13 +186,15 @@ def _job(args) -> tuple[str, dict]:
 
 
 def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: int | None = None, seed: int = 0,
-                     config: DatagenConfig = DatagenConfig(), progress: bool = True) -> PlacementDataset:
-    """Generate (or resume) the dataset of `split` into `out`; return it loaded."""
+                     config: DatagenConfig = DatagenConfig(), progress: bool = True,
+                     stride: int = 1) -> PlacementDataset:
+    """Generate (or resume) the dataset of `split` into `out` (every `stride`-th pair, the first
+    `limit` of those); return it loaded."""
     if split not in ("train", "test"):
         raise ValueError(f"unknown split '{split}' (use train or test)")
     root = Path(out)
     (root / "shards").mkdir(parents=True, exist_ok=True)
-    pairs = dataset_pairs(split)[:limit] if limit else dataset_pairs(split)
+    pairs = dataset_pairs(split)[::stride][:limit]
     manifest_path = root / "manifest.json"
     manifest = {"version": FORMAT_VERSION, "split": split, "seed": seed, "pairs": {}}
     if manifest_path.exists():

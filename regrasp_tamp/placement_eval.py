@@ -149,8 +149,9 @@ def category_pair(object_name: str, support_name: str) -> str:
     return f"{support_name.rsplit('_', 1)[0]}-{object_name.rsplit('_', 1)[0]}"
 
 
-LEARNED_VARIANTS = {  # the shipped sampler with CEM settings / input turns changed (defaults where absent)
+LEARNED_VARIANTS = {  # the shipped sampler with CEM, input turns or clearance changed (defaults where absent)
     "learned": {},
+    "learned-no-clearance": {"clearance": {"max_depth_m": None}},  # the classifier alone judges (the paper's)
     "learned-no-cem": {"cem": {"iterations": 0}},
     "learned-paper-cem": {"cem": {"population": 4, "elites": 2, "iterations": 1, "std_translation_m": 0.01,
                                   "std_rotation_rad": 0.01, "refine_top_k": None}},  # the released code's CEM
@@ -161,6 +162,7 @@ BASELINES = {"random": RandomSampler, "heuristic": HeuristicSampler, "analytic":
 
 def make_samplers(methods: list[str], models_dir: str | None = None) -> dict:
     from regrasp_tamp.placement.cem import CEMConfig
+    from regrasp_tamp.placement.clearance import ClearanceConfig
     from regrasp_tamp.placement.sampler import PlacementSampler
 
     unknown = [m for m in methods if m not in LEARNED_VARIANTS and m not in BASELINES]
@@ -176,7 +178,8 @@ def make_samplers(methods: list[str], models_dir: str | None = None) -> dict:
             continue
         variant = LEARNED_VARIANTS[m]
         out[m] = learned.with_cem(CEMConfig(**variant.get("cem", {}))).with_input_turns(
-            variant.get("input_turns", learned.input_turns))
+            variant.get("input_turns", learned.input_turns)).with_clearance(
+            ClearanceConfig(**variant.get("clearance", {})))
     return out
 
 

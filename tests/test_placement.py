@@ -6,6 +6,7 @@ import torch
 
 from regrasp_tamp.placement import HeuristicSampler, PlacementSampler, RandomSampler
 from regrasp_tamp.placement.cem import CEMConfig, cem_refine
+from regrasp_tamp.placement.clearance import ClearanceConfig, SupportHeightmap
 from regrasp_tamp.placement.geometry import axis_angle_to_matrix, pose_6d_to_matrix
 from regrasp_tamp.placement.networks import (
     ClassifierConfig,
@@ -139,8 +140,8 @@ def test_sampler_threshold_keeps_only_high_scores(small_sampler):
 def test_refine_scores_given_poses_and_cem_never_lowers_them(small_sampler):
     obj, sup = clouds()
     poses = RandomSampler().sample(obj, sup, num_samples=12, seed=1).poses
-    plain = small_sampler.with_cem(CEMConfig(iterations=0)).refine(obj, sup, poses, threshold=0.0, seed=2)
-    refined = small_sampler.refine(obj, sup, poses, threshold=0.0, seed=2)
+    plain = small_sampler.with_cem(CEMConfig(iterations=0)).refine(obj, sup, poses, threshold=-1.0, seed=2)
+    refined = small_sampler.refine(obj, sup, poses, threshold=-1.0, seed=2)
     # Without CEM: the classifier's scores of the very poses given, best first.
     order = np.argsort(-plain.all_scores, kind="stable")
     np.testing.assert_allclose(plain.poses, poses[order], atol=1e-5)
@@ -149,6 +150,36 @@ def test_refine_scores_given_poses_and_cem_never_lowers_them(small_sampler):
     unjudged = RandomSampler().refine(obj, sup, poses)
     np.testing.assert_array_equal(unjudged.poses, poses)
     assert np.all(unjudged.scores == 1.0)
+
+
+def test_heightmap_measures_depth_below_the_seen_top_surface_only():
+    rng = np.random.default_rng(0)
+    xy = rng.uniform(-0.1, 0.1, (2000, 2))
+    top = np.where(np.abs(xy[:, 0]) > 0.08, 0.1, 0.02)  # a tray: 2 cm floor, 10 cm walls at |x| > 8 cm
+    heightmap = SupportHeightmap(torch.tensor(np.column_stack([xy, top]), dtype=torch.float32), cell_m=0.005)
+    points = torch.tensor([[[0.0, 0.0, 0.05]],  # above the floor
+                           [[0.0, 0.0, 0.005]],  # 1.5 cm into the floor
+                           [[0.095, 0.0, 0.05]],  # 5 cm into a wall
+                           [[0.5, 0.5, -1.0]]])  # over nothing seen
+    depth = heightmap.depth(points).numpy()
+    np.testing.assert_allclose(depth[:3], [-0.03, 0.015, 0.05], atol=1e-6)
+    assert depth[3] == -np.inf
+
+
+def test_a_pose_sinking_the_object_into_the_support_scores_zero(small_sampler):
+    obj, sup = clouds()  # the support: a flat patch at z = 0 around (0.5, 0, 0)
+    above, sunk = np.eye(4), np.eye(4)
+    above[:3, 3] = [0.2, -0.2, 0.01 - obj[:, 2].min()]  # the object's lowest point 1 cm over the patch
+    sunk[:3, 3] = above[:3, 3] - [0.0, 0.0, 0.05]  # 4 cm into it
+    no_cem = small_sampler.with_cem(CEMConfig(iterations=0))
+    judged = no_cem.refine(obj, sup, np.stack([above, sunk]), threshold=-1.0)
+    unchecked = no_cem.with_clearance(ClearanceConfig(max_depth_m=None)).refine(
+        obj, sup, np.stack([above, sunk]), threshold=-1.0)
+    def by_height(out):
+        return [out.scores[np.argmin(np.abs(out.poses[:, 2, 3] - X[2, 3]))] for X in (above, sunk)]
+    (above_score, sunk_score), (above_classifier, sunk_classifier) = by_height(judged), by_height(unchecked)
+    assert sunk_score == 0.0 and sunk_classifier > 0.0
+    assert above_score == pytest.approx(above_classifier) and above_score > 0.0
 
 
 @pytest.mark.parametrize("poses, message", [

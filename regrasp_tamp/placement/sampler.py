@@ -18,6 +18,7 @@ import numpy as np
 import torch
 
 from regrasp_tamp.placement.cem import CEMConfig, cem_refine
+from regrasp_tamp.placement.clearance import ClearanceConfig, SupportHeightmap
 from regrasp_tamp.placement.geometry import axis_angle_to_matrix, cloud_centre, resample, transform_points, translation
 from regrasp_tamp.placement.networks import ProposalNet, StabilityClassifier, classifier_input
 from regrasp_tamp.placement.pointnet2 import fold_batch_norms
@@ -94,14 +95,17 @@ def input_turns(points: np.ndarray, num: int) -> np.ndarray:
 
 
 class PlacementSampler:
-    """Proposal generator + stability classifier + CEM (paper, Section 4.2)."""
+    """Proposal generator + stability classifier + CEM (paper, Section 4.2), and a clearance check:
+    a pose that sinks the observed object into the observed support scores 0 (`clearance.py`)."""
 
     def __init__(self, proposal: ProposalNet, classifier: StabilityClassifier, cem: CEMConfig | None = None,
-                 threads: int = 1, input_turns: int = 1):
+                 threads: int = 1, input_turns: int = 1, clearance: ClearanceConfig | None = None):
         """`threads`: torch intra-op threads during `sample` (1 is fastest on a shared 2-core CPU).
         `input_turns`: how many of `INPUT_TURNS` the object cloud is shown to the generator in (1, the
-        default: as observed only, the paper's sampler); the proposals are split evenly among them."""
+        default: as observed only, the paper's sampler); the proposals are split evenly among them.
+        `clearance`: the check's settings (`ClearanceConfig(max_depth_m=None)`: the classifier alone)."""
         self.proposal, self.classifier, self.cem = proposal.eval(), classifier.eval(), cem or CEMConfig()
+        self.clearance = clearance or ClearanceConfig()
         self.threads = threads
         if not 1 <= input_turns <= len(INPUT_TURNS):
             raise ValueError(f"input_turns must be in [1, {len(INPUT_TURNS)}], got {input_turns}")
@@ -122,10 +126,13 @@ class PlacementSampler:
         return cls(fold_batch_norms(proposal), fold_batch_norms(classifier), cem, threads)
 
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns)
+        return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns, self.clearance)
 
     def with_input_turns(self, input_turns: int) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, input_turns)
+        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, input_turns, self.clearance)
+
+    def with_clearance(self, clearance: ClearanceConfig) -> PlacementSampler:
+        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, self.input_turns, clearance)
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
@@ -198,10 +205,20 @@ class PlacementSampler:
         obj_c = torch.from_numpy(np.asarray(resample(obj, cc.num_object_points, rng) - c_o, dtype=np.float32))
         sup_c = torch.from_numpy(np.asarray(resample(sup, cc.num_support_points, rng) - c_s, dtype=np.float32))
 
+        max_depth = self.clearance.max_depth_m
+        if max_depth is not None:
+            obj_h = torch.from_numpy(np.asarray(obj - c_o, dtype=np.float32))
+            heightmap = SupportHeightmap(torch.from_numpy(np.asarray(sup - c_s, dtype=np.float32)),
+                                         self.clearance.cell_m)
+
         def score(poses: torch.Tensor) -> torch.Tensor:
             n = poses.shape[0]
             xyz, mask = classifier_input(obj_c.expand(n, -1, -1), sup_c.expand(n, -1, -1), poses)
-            return self.classifier.score(xyz, mask)
+            s = self.classifier.score(xyz, mask)
+            if max_depth is None:
+                return s
+            clear = heightmap.depth(transform_points(poses, obj_h.expand(n, -1, -1))) <= max_depth
+            return torch.where(clear, s, torch.zeros_like(s))
 
         scores = score(T)
         timings["classify"] = time.perf_counter() - start
