@@ -2,23 +2,29 @@
 
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
 from regrasp_tamp.placement.cem import CEMConfig
+from regrasp_tamp.placement.clearance import ClearanceConfig
 from regrasp_tamp.placement.sampler import MODELS_DIR, PlacementSampler, PlacementSamples
 
 SAMPLERS = ("learned", "random", "heuristic")
 PLANNER_INPUT_TURNS = 6  # the planner needs placements in new orientations (see sampler.INPUT_TURNS)
 PLANNER_CEM = CEMConfig(refine_top_k=8)  # the planner queries often: refine the 8 best proposals only
+# The planner settles every proposal against the object models itself (contact.settle); the
+# cloud-based clearance check cost it planned scenes in the sixteenth session's A/B (docs/planner.md)
+# (it takes poses leaning on a mug's inner wall for poses inside the wall), so it is off there.
+PLANNER_CLEARANCE = ClearanceConfig(max_depth_m=None)
 
 
 def make_sampler(name: str, models_dir: str | None = None):
     """A placement sampler for the planner by name: the learned one (the weights in `models_dir`,
-    default the shipped ones; shown the object in all `INPUT_TURNS`, CEM on the 8 best proposals) or
-    a baseline."""
+    default the shipped ones; shown the object in all `INPUT_TURNS`, CEM on the 8 best proposals,
+    no clearance check) or a baseline."""
     if name not in SAMPLERS:
         raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
     if name == "learned":
-        return PlacementSampler.load(models_dir or MODELS_DIR, cem=PLANNER_CEM).with_input_turns(PLANNER_INPUT_TURNS)
+        return (PlacementSampler.load(models_dir or MODELS_DIR, cem=PLANNER_CEM).with_input_turns(PLANNER_INPUT_TURNS)
+                .with_clearance(PLANNER_CLEARANCE))
     return {"random": RandomSampler, "heuristic": HeuristicSampler}[name]()
 
 
-__all__ = ["SAMPLERS", "CEMConfig", "HeuristicSampler", "PlacementSampler", "PlacementSamples", "RandomSampler",
-           "make_sampler"]
+__all__ = ["PLANNER_CLEARANCE", "SAMPLERS", "CEMConfig", "ClearanceConfig", "HeuristicSampler", "PlacementSampler",
+           "PlacementSamples", "RandomSampler", "make_sampler"]
