@@ -8,8 +8,8 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets import get_asset
 from regrasp_tamp.cli import main
-from regrasp_tamp.datagen import DatagenConfig, generate_dataset, generate_pair
-from regrasp_tamp.placement.data import PairData, PlacementDataset
+from regrasp_tamp.datagen import DatagenConfig, dataset_pairs, generate_dataset, generate_pair
+from regrasp_tamp.placement.data import PairData, PlacementDataset, pair_key
 from regrasp_tamp.stability import BulletOracle, Dynamics, check_placement
 
 
@@ -123,3 +123,8 @@ def test_dataset_generation_resumes_and_reports_stats(tmp_path, capsys):
     stats = json.loads(capsys.readouterr().out)
     assert set(stats["pairs"]) == set(again.pairs)
     assert stats["total"]["stable"] == sum(PlacementDataset(out).pair(k).stable.sum() for k in again.pairs)
+
+
+def test_a_strided_dataset_holds_every_sth_pair(tmp_path):
+    dataset = generate_dataset("test", tmp_path / "ds", workers=1, limit=2, stride=7, config=SMALL, progress=False)
+    assert set(dataset.pairs) == {pair_key(o, s) for o, s in dataset_pairs("test")[::7][:2]}
