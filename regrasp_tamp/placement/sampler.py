@@ -125,14 +125,19 @@ class PlacementSampler:
         classifier, _ = load_model(directory / "classifier.pt")
         return cls(fold_batch_norms(proposal), fold_batch_norms(classifier), cem, threads)
 
+    def _with(self, **changes) -> PlacementSampler:
+        settings = {"cem": self.cem, "threads": self.threads, "input_turns": self.input_turns,
+                    "clearance": self.clearance}
+        return PlacementSampler(self.proposal, self.classifier, **{**settings, **changes})
+
     def with_cem(self, cem: CEMConfig) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, cem, self.threads, self.input_turns, self.clearance)
+        return self._with(cem=cem)
 
     def with_input_turns(self, input_turns: int) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, input_turns, self.clearance)
+        return self._with(input_turns=input_turns)
 
     def with_clearance(self, clearance: ClearanceConfig) -> PlacementSampler:
-        return PlacementSampler(self.proposal, self.classifier, self.cem, self.threads, self.input_turns, clearance)
+        return self._with(clearance=clearance)
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
