@@ -204,10 +204,12 @@ def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: in
                              f"not {split} seed {seed}")
         manifest["pairs"] = previous["pairs"]
     clouds_path = root / "clouds.npz"
-    if not clouds_path.exists():
-        names = sorted({name for pair in pairs for name in pair if name != GROUND})
-        clouds = {name: render_views(get_asset(name), seed=seed) for name in names}
-        clouds[GROUND] = ground_views(seed=seed)
+    clouds = dict(np.load(clouds_path)) if clouds_path.exists() else {}
+    # A resumed run may cover more pairs (a smaller stride) than the one that rendered the clouds.
+    missing = sorted({name for pair in pairs for name in pair if name != GROUND} - clouds.keys())
+    if missing or GROUND not in clouds:
+        clouds.update({name: render_views(get_asset(name), seed=seed) for name in missing})
+        clouds.setdefault(GROUND, ground_views(seed=seed))
         tmp = root / "clouds.tmp.npz"
         np.savez_compressed(tmp, **clouds)
         tmp.replace(clouds_path)

@@ -8,7 +8,7 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets import get_asset
 from regrasp_tamp.cli import main
-from regrasp_tamp.datagen import DatagenConfig, dataset_pairs, generate_dataset, generate_pair
+from regrasp_tamp.datagen import GROUND, DatagenConfig, dataset_pairs, generate_dataset, generate_pair
 from regrasp_tamp.placement.data import PairData, PlacementDataset, pair_key
 from regrasp_tamp.stability import BulletOracle, Dynamics, check_placement
 
@@ -128,3 +128,13 @@ def test_dataset_generation_resumes_and_reports_stats(tmp_path, capsys):
 def test_a_strided_dataset_holds_every_sth_pair(tmp_path):
     dataset = generate_dataset("test", tmp_path / "ds", workers=1, limit=2, stride=7, config=SMALL, progress=False)
     assert set(dataset.pairs) == {pair_key(o, s) for o, s in dataset_pairs("test")[::7][:2]}
+
+
+def test_resuming_a_strided_dataset_with_more_pairs_renders_their_clouds(tmp_path):
+    out = tmp_path / "ds"
+    generate_dataset("test", out, workers=1, limit=1, stride=7, config=SMALL, progress=False)
+    pairs = dataset_pairs("test")[:3]
+    names = {name for pair in pairs for name in pair if name != GROUND}
+    assert names - set(np.load(out / "clouds.npz").files), "the test needs a pair with a new object"
+    dataset = generate_dataset("test", out, workers=1, limit=3, config=SMALL, progress=False)
+    assert all(dataset.views(name).shape == (4, 1024, 3) for name in names)
