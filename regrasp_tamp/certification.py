@@ -22,25 +22,45 @@ class PhysicsCertification:
 
     def init_certification(self) -> None:
         self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
+        self._recoveries: dict[tuple, bool] = {}  # `recovers`, per rest pose
         self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
 
-    def certified(self, node: Node, placement: Placement) -> Placement | None:
+    def certified(self, node: Node, placement: Placement, recovery: bool = True) -> Placement | None:
         """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
         the scene's models), if it passes the protocol; a proposal that fails it by settling on the
         same support nearby (a tilted proposal that falls flat) gets a second check from its resting
         pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
-        (`BulletOracle.recovers`). (The protocol lets a stable object move up to 3 cm / 30 deg: the
-        rest pose, not the proposal, is where a later pick will find it.)"""
+        (`recovers`, four tilted drops: most of the physics time; `recovery=False` leaves it to the
+        caller). (The protocol lets a stable object move up to 3 cm / 30 deg: the rest pose, not
+        the proposal, is where a later pick will find it.)"""
         obj, support_asset, X_WS = self.oracle_frame(node, placement)
         key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
         if key not in self._rest_poses:
             with self.timer.time("placement_check"):
                 self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
         X_WO = self._rest_poses[key]
-        return None if X_WO is None else Placement(placement.object_name, placement.support, X_WO, placement.score)
+        if X_WO is None:
+            return None
+        rested = Placement(placement.object_name, placement.support, X_WO, placement.score)
+        return rested if not recovery or self.recovers(node, rested) else None
+
+    def recovers(self, node: Node, placement: Placement) -> bool:
+        """Whether a certified placement is a stable equilibrium, not a balanced one (a hammer standing
+        on its handle, which a deterministic simulation may keep upright): `BulletOracle.recovers`
+        from tilts of `recovery_tilt_deg` (0: not checked); kept per rest pose."""
+        tilt = self.config.recovery_tilt_deg
+        if tilt <= 0.0:
+            return True
+        obj, support_asset, X_WS = self.oracle_frame(node, placement)
+        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
+        if key not in self._recoveries:
+            with self.timer.time("placement_check"):
+                self._recoveries[key] = bullet_oracle().recovers(obj, support_asset,
+                                                                 np.linalg.inv(X_WS) @ placement.X_WO, tilt_deg=tilt)
+        return self._recoveries[key]
 
     def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
-        """`certified`'s physics checks of the object proposed at X_WO on a support at X_WS (the
+        """`certified`'s protocol checks of the object proposed at X_WO on a support at X_WS (the
         oracle sees these two bodies only, so the search's nodes that share them share the verdict)."""
         result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ X_WO)
         if not result.stable:
@@ -50,9 +70,6 @@ class PhysicsCertification:
             result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
             if not result.stable:
                 return None
-        tilt = self.config.recovery_tilt_deg
-        if tilt > 0.0 and not bullet_oracle().recovers(obj, support_asset, result.X_SO_rest, tilt_deg=tilt):
-            return None
         return X_WS @ result.X_SO_rest
 
     def oracle_frame(self, node: Node, placement: Placement):

@@ -234,7 +234,8 @@ def cmd_mine(args) -> int:
     from regrasp_tamp.hard_examples import MiningConfig, mine_dataset
 
     totals = mine_dataset(args.data, args.out, models_dir=args.models, workers=args.workers, limit=args.limit,
-                          config=MiningConfig(rounds=args.rounds, input_turns=args.input_turns, seed=args.seed))
+                          config=MiningConfig(rounds=args.rounds, input_turns=args.input_turns,
+                                             clearance_check=not args.no_clearance, seed=args.seed))
     print(f"mined {totals['mined']} poses on {totals['pairs']} pairs ({totals['mined_stable']} stable) -> {args.out}")
     return 0
 
@@ -485,6 +486,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--limit", type=int, help="first N pairs only (quick checks)")
     p.add_argument("--rounds", type=int, default=2, help="sampler calls per pair (default 2)")
     p.add_argument("--input-turns", type=int, default=1, help="turns of the object shown to the sampler (planner: 6)")
+    p.add_argument("--no-clearance", action="store_true",
+                   help="the classifier alone keeps proposals, without the clearance check (the first round's setting)")
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_mine)
 

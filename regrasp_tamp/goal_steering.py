@@ -97,17 +97,19 @@ class GoalSteering:
 
     def _goals_among(self, root: Node, sampled: list[Placement], limit: int) -> list[Placement]:
         """Up to `limit` goals among the `sampled` placements of the target (certified; at most 3 x
-        `limit` certified), the candidates whose target-grasp screen passes first."""
+        `limit` certified), the candidates whose target-grasp screen passes first. Only those that
+        are goals are asked whether they `recovers` from a tilt (most certified ones are not)."""
         found, certified = [], 0
         candidates = self.candidates(root, self.target, sampled)
         for placement in self._screened(root, self.target, self.scene.target_grasp, candidates):
             if len(found) >= limit or certified >= 3 * limit:
                 break
-            placement = self.certified(root, placement)
+            placement = self.certified(root, placement, recovery=False)
             if placement is None:
                 continue
             certified += 1
-            if self.goal_operation(self._with_target_at(root, placement)) is not None:
+            at_goal = self._with_target_at(root, placement)
+            if self.goal_operation(at_goal) is not None and self.recovers(root, placement):
                 found.append(placement)
         return found
 

@@ -40,6 +40,7 @@ class MiningConfig:
     threshold: float = 0.8  # the planner's and the evaluation's threshold
     point_noise_m: float = 0.002
     input_turns: int = 1  # the sampler's input turns (the planner shows the object in 6)
+    clearance_check: bool = True  # False: the classifier alone judges (how the first round was mined)
     seed: int = 0
 
 
@@ -82,14 +83,23 @@ def merged(a: PairData, b: PairData) -> PairData:
 _worker: dict = {}
 
 
-def _init_worker(models_dir: str | None, data: str, input_turns: int) -> None:
-    import torch
-
+def mining_sampler(models_dir: str | None, config: MiningConfig):
+    """The learned sampler that mines: the weights in `models_dir` (default the shipped ones), shown
+    the object in `config.input_turns`, with or without its clearance check."""
+    from regrasp_tamp.placement.clearance import ClearanceConfig
     from regrasp_tamp.placement.sampler import PlacementSampler
 
-    torch.set_num_threads(1)
     sampler = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
-    _worker["sampler"] = sampler.with_input_turns(input_turns)
+    if not config.clearance_check:
+        sampler = sampler.with_clearance(ClearanceConfig(max_depth_m=None))
+    return sampler.with_input_turns(config.input_turns)
+
+
+def _init_worker(models_dir: str | None, data: str, config: MiningConfig) -> None:
+    import torch
+
+    torch.set_num_threads(1)
+    _worker["sampler"] = mining_sampler(models_dir, config)
     _worker["dataset"] = PlacementDataset(data)
 
 
@@ -112,7 +122,7 @@ def mine_dataset(data: str | Path, out: str | Path, *, models_dir: str | None = 
     todo = [k for k in keys if not (out / "mined" / f"{k}.npz").exists()]
     bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="mine", unit="pair")
     with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
-                             initargs=(models_dir, str(data), config.input_turns)) as pool:
+                             initargs=(models_dir, str(data), config)) as pool:
         futures = [pool.submit(_job, k, config, out / "mined" / f"{k}.npz") for k in todo]
         for future in as_completed(futures):
             key, n, n_stable = future.result()

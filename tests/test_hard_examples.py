@@ -6,7 +6,7 @@ import torch
 
 from regrasp_tamp.assets import get_asset
 from regrasp_tamp.datagen import DatagenConfig, generate_dataset
-from regrasp_tamp.hard_examples import MINED, MiningConfig, mine_dataset
+from regrasp_tamp.hard_examples import MINED, MiningConfig, mine_dataset, mining_sampler
 from regrasp_tamp.placement.batches import BatchMaker
 from regrasp_tamp.placement.data import GROUND, PlacementDataset
 from regrasp_tamp.placement.sampler import MODELS_DIR
@@ -41,6 +41,13 @@ def test_mined_shards_hold_the_source_poses_then_the_labelled_proposals(mined):
             support = None if both.support_name == GROUND else get_asset(both.support_name)
             assert oracle.check(get_asset(both.object_name), support, both.X_SO[i]).stable == both.stable[i]
             assert (len(both.contacts_of(i)) > 0) == both.stable[i]
+
+
+def test_mining_can_leave_out_the_clearance_check():
+    """The first round was mined with the classifier alone, the second through the clearance check."""
+    assert mining_sampler(None, MiningConfig()).clearance.max_depth_m == 0.01
+    alone = mining_sampler(None, MiningConfig(clearance_check=False, input_turns=6))
+    assert alone.clearance.max_depth_m is None and alone.input_turns == 6
 
 
 def test_mining_resumes_and_never_writes_into_its_source(mined, tmp_path):
