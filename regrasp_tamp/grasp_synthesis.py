@@ -272,12 +272,14 @@ def pad_coverage(points_O: np.ndarray, normals_O: np.ndarray, centre_O: np.ndarr
 
 
 def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, points_in_world: bool = True,
-                      viewpoints_W: np.ndarray | None = None,
+                      viewpoints_W: np.ndarray | None = None, normals_O: np.ndarray | None = None,
                       config: GraspSynthesisConfig | None = None) -> GraspSynthesis:
     """Ranked antipodal grasps, in the object frame O, from the object's partial cloud.
 
     `points` are in W (and X_WO gives the object's pose) or, with `points_in_world=False`, in O
-    (X_WO still orients the normals and the approach ranking; identity if None).
+    (X_WO still orients the normals and the approach ranking; identity if None). `normals_O`: the
+    points' outward unit normals in O where they are known (a cloud sampled on the object's model);
+    by default they are estimated from the cloud as seen from `viewpoints_W`.
     """
     start = time.perf_counter()
     config = config or GraspSynthesisConfig()
@@ -285,7 +287,10 @@ def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, poi
     points = check_point_cloud(points, "grasp synthesis cloud", min_points=config.normal_max_nn + 1)
     R_WO, p_WO = X_WO[:3, :3], X_WO[:3, 3]
     points_W = points if points_in_world else points @ R_WO.T + p_WO
-    normals_O = estimate_normals(points_W, viewpoints_W, config) @ R_WO
+    if normals_O is None:
+        normals_O = estimate_normals(points_W, viewpoints_W, config) @ R_WO
+    elif np.shape(normals_O) != points.shape:
+        raise ValueError(f"grasp synthesis normals: shape {np.shape(normals_O)}, the points' is {points.shape}")
     points_O = (points_W - p_WO) @ R_WO
     centroid_O = points_O.mean(axis=0)
     down_O = R_WO.T @ np.array([0.0, 0.0, -1.0])

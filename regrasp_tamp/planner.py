@@ -47,6 +47,7 @@ class PlannerConfig:
     threshold: float = 0.65  # the fine-tuned classifier scores the teaser's leaning spoon 0.65-0.8
     placements_per_support: int = 12
     grasps_per_edge: int = 48  # grasp candidates screened for one edge
+    grasp_source: str = "cloud+model"  # the observed clouds' grasps, then the models' (`GraspStream`); "cloud", "model"
     max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
     fallback_com_offset_m: float | None = 0.05  # if the streams run dry, search again with picks this close
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
@@ -92,7 +93,8 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         self.motion = MotionSteps(self.world, self.checker, timer, config.motion_time_limit_s)
         self.placements = PlacementStream(sampler, clouds_W, observed, timer, config.num_samples,
                                           config.threshold, seed)
-        self.grasps = GraspStream(clouds_W, observed, timer)
+        self.grasps = GraspStream(clouds_W, observed, timer, {o.name: o.asset for o in scene.objects},
+                                  config.grasp_source)
         self.nodes: dict[int, Node] = {}
         self.edges: dict[int, Edge] = {}  # child id -> the edge that made it
         self.dead: set[int] = set()

@@ -12,7 +12,9 @@ from collections import defaultdict
 from dataclasses import dataclass
 
 import numpy as np
+import trimesh
 
+from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.grasp_synthesis import GraspCandidate, synthesize_grasps
 from regrasp_tamp.plan import TABLE, Placement
 
@@ -111,16 +113,35 @@ class PlacementStream:
 
 
 class GraspStream:
-    """Ranked grasp candidates of each object (object frame), synthesised once from its cloud."""
+    """Ranked grasp candidates of each object (object frame), synthesised once: from its observed
+    cloud (`source` "cloud"), from a cloud sampled on its model's whole surface with the model's
+    normals ("model": sides the cameras did not see get grasps too; `models` maps object names to
+    asset names), or the cloud's followed by the model's ("cloud+model")."""
 
-    def __init__(self, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray], timer: StageTimer):
+    SOURCES = ("cloud", "model", "cloud+model")
+    MODEL_POINTS = 2048
+
+    def __init__(self, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray], timer: StageTimer,
+                 models: dict[str, str] | None = None, source: str = "cloud"):
+        if source not in self.SOURCES or (source != "cloud" and models is None):
+            raise ValueError(f"grasp source '{source}': choose from {self.SOURCES} (the model ones need `models`)")
         self.clouds_W, self.observed, self.timer = clouds_W, observed_X_WO, timer
+        self.models, self.source = models, source
         self._cache: dict[str, tuple[GraspCandidate, ...]] = {}
 
     def candidates(self, name: str) -> tuple[GraspCandidate, ...]:
         if name not in self._cache:
             with self.timer.time("grasps"):
-                self._cache[name] = synthesize_grasps(self.clouds_W[name], self.observed[name]).candidates
+                out: tuple[GraspCandidate, ...] = ()
+                if self.source != "model":
+                    out += synthesize_grasps(self.clouds_W[name], self.observed[name]).candidates
+                if self.source != "cloud":
+                    mesh = get_asset(self.models[name]).mesh
+                    points_O, faces = trimesh.sample.sample_surface(mesh, self.MODEL_POINTS,
+                                                                    seed=zlib.crc32(name.encode()))
+                    out += synthesize_grasps(points_O, self.observed[name], points_in_world=False,
+                                             normals_O=mesh.face_normals[faces]).candidates
+                self._cache[name] = out
         return self._cache[name]
 
 

@@ -261,3 +261,36 @@ def test_a_grasp_closes_only_on_the_object_between_its_contacts():
     assert closes_on(box, Grasp(np.array([-0.0115, 0.0, 0.0]), np.array([0.0115, 0.0, 0.0]), down))
     assert not closes_on(box, Grasp(np.array([-0.01, 0.0, 0.015]), np.array([0.01, 0.0, 0.015]), down))
     assert not closes_on(box, Grasp(np.array([0.03, 0.0, 0.0]), np.array([0.05, 0.0, 0.0]), down))
+
+
+def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
+    """A knife lying on the table is seen from above: grasps from its cloud touch it where the cloud
+    has points; grasps from its model also touch its unseen underside (bench_18's hammer, stood on
+    its edge, needs such a grasp), and their fingers close on it."""
+    from scipy.spatial import cKDTree
+
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.streams import GraspStream, StageTimer
+
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_08.yaml")
+    observed, clouds = observe_scene(scene)
+    models = {o.name: o.asset for o in scene.objects}
+    X_WO = observed["target"]
+    seen_O = cKDTree((clouds["target"] - X_WO[:3, 3]) @ X_WO[:3, :3])
+
+    def farthest_contact_m(stream: GraspStream) -> float:
+        contacts = np.array([p for c in stream.candidates("target") for p in (c.grasp.p_Op, c.grasp.p_Oq)])
+        return float(seen_O.query(contacts)[0].max())
+
+    assert farthest_contact_m(GraspStream(clouds, observed, StageTimer())) < 1e-6
+    from_model = GraspStream(clouds, observed, StageTimer(), models, "model")
+    assert farthest_contact_m(from_model) > 0.005
+    mesh = get_asset(models["target"]).mesh
+    assert all(closes_on(mesh, c.grasp) for c in from_model.candidates("target")[:20])
+
+
+def test_grasp_synthesis_refuses_normals_that_do_not_match_the_points():
+    points = get_asset(SPOON).mesh.sample(256, seed=0)
+    with pytest.raises(ValueError, match="normals"):
+        synthesize_grasps(points, points_in_world=False, normals_O=np.zeros((255, 3)))

@@ -2,6 +2,7 @@
 
 import json
 import time
+from dataclasses import replace
 
 import numpy as np
 import yaml
@@ -189,9 +190,10 @@ def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
 
 
 def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
-    """bench_26: no pick of the hammer within 3 cm of its centre of mass leads to a placement (the
-    steel head, 2.6 cm tall, puts the fingers into the table near it), so the streams run dry;
-    by default the planner then searches again with picks up to 5 cm away and plans with one."""
+    """bench_26, with grasps from the hammer's cloud only: no pick within 3 cm of its centre of mass
+    leads to a placement (the steel head, 2.6 cm tall, puts the fingers into the table near it), so
+    the streams run dry; the planner then searches again with picks up to 5 cm away and plans with
+    one. With the model's grasps too (the default) a nearer pick exists and the first search plans."""
     from pathlib import Path
 
     from regrasp_tamp.grasping import axis_distance
@@ -200,14 +202,17 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
 
     scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
     sampler = make_sampler("learned")
-    dry = solve_regrasp(scene, sampler=sampler, time_limit=60, config=PlannerConfig(fallback_com_offset_m=None))
+    cloud = PlannerConfig(grasp_source="cloud")
+    dry = solve_regrasp(scene, sampler=sampler, time_limit=60, config=replace(cloud, fallback_com_offset_m=None))
     assert not dry.success and "ran dry" in dry.reason and dry.graph["searches"] == 1
-    plan = solve_regrasp(scene, sampler=sampler, time_limit=60)
+    plan = solve_regrasp(scene, sampler=sampler, time_limit=60, config=cloud)
     assert plan.success, plan.reason
     assert plan.graph["searches"] == 2
     p_OScm = get_asset(scene.object(scene.target_object).asset).p_OScm
     offsets = [axis_distance(s.grasp, p_OScm) for s in plan.steps if s.kind == "pick" and s.object_name == "target"]
     assert max(offsets) > PlannerConfig().max_com_offset_m
+    with_model = solve_regrasp(scene, sampler=sampler, time_limit=60)
+    assert with_model.success and with_model.graph["searches"] == 1, with_model.reason
 
 
 def test_goals_on_supports_and_the_grasps_that_lead_to_them():

@@ -45,7 +45,7 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
     assert graph.progress[0] == np.inf
 
 
-def _search(scene_path, sampler=None):
+def _search(scene_path, sampler=None, config=None):
     import time
 
     from regrasp_tamp.perception import observe_scene
@@ -57,8 +57,8 @@ def _search(scene_path, sampler=None):
 
     scene = Scene.from_yaml(scene_path)
     observed, clouds = observe_scene(scene)
-    search = _Search(scene, sampler or HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(),
-                     clouds, observed)
+    search = _Search(scene, sampler or HeuristicSampler(), config or PlannerConfig(), 0, time.perf_counter() + 120,
+                     StageTimer(), clouds, observed)
     held = scene.held_object
     poses = {n: X for n, X in observed.items() if held is None or n != held.name}
     root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
@@ -129,11 +129,13 @@ def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goal
     """bench_06: on the hammer's start face the target grasp passes its cheap screen at some turns
     about the vertical, but the face graph rules the face out (`goal_ok`); ranked as possible goals,
     such placements used up every table spot's placements before those on the face one step from the
-    goal. They now rank by their face's distance to the goal like any other."""
+    goal. They now rank by their face's distance to the goal like any other. (The face graph
+    of the grasps from the hammer's cloud: the model's grasps link more faces.)"""
     from regrasp_tamp.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.planner import PlannerConfig
 
-    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml", config=PlannerConfig(grasp_source="cloud"))
     target = scene.target_object
     graph = search.turn_graph(target)
     faces = search._faces[target]
