@@ -54,9 +54,21 @@ def closes_on(mesh, grasp: Grasp, margin_m: float = 0.002) -> bool:
     between its contact points, within `margin_m` beyond each? A grasp synthesised from a partial
     cloud can sit on points that are not the object's (noise, a support's points at its edge):
     then the fingers close on nothing."""
-    axis = grasp.p_Oq - grasp.p_Op
-    width = float(np.linalg.norm(axis))
-    axis = axis / width
-    start = grasp.p_Op - margin_m * axis
-    hits, _, _ = mesh.ray.intersects_location([start], [axis])
-    return bool(len(hits)) and bool(np.any((hits - start) @ axis <= width + 2 * margin_m))
+    return bool(closes_on_each(mesh, [grasp], margin_m)[0])
+
+
+def closes_on_each(mesh, grasps: list[Grasp], margin_m: float = 0.002) -> np.ndarray:
+    """`closes_on` for each of `grasps` (bool array), with one batched ray cast."""
+    if not grasps:
+        return np.zeros(0, bool)
+    p_Op = np.array([g.p_Op for g in grasps], float)
+    axes = np.array([g.p_Oq for g in grasps], float) - p_Op
+    widths = np.linalg.norm(axes, axis=1)
+    axes /= widths[:, None]
+    starts = p_Op - margin_m * axes
+    hits, rays, _ = mesh.ray.intersects_location(starts, axes)
+    hits, rays = np.reshape(hits, (-1, 3)), np.asarray(rays, int)
+    along = np.einsum("ij,ij->i", hits - starts[rays], axes[rays])
+    out = np.zeros(len(grasps), bool)
+    out[rays[along <= widths[rays] + 2 * margin_m]] = True
+    return out

@@ -29,7 +29,7 @@ from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.contact import settle
 from regrasp_tamp.goal_steering import GoalSteering
 from regrasp_tamp.graph_search import best_first
-from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on, grasps_match
+from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on_each, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
 from regrasp_tamp.perception import observe_scene
@@ -344,9 +344,9 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         arm turns the object in the fingers), whose fingers close on its model (`closes_on`)."""
         if name not in self._near_com:
             asset = get_asset(self.assets[name])
-            self._near_com[name] = [c.grasp for c in self.grasps.candidates(name)
-                                    if axis_distance(c.grasp, asset.p_OScm) <= self.config.max_com_offset_m
-                                    and closes_on(asset.mesh, c.grasp)]
+            near = [c.grasp for c in self.grasps.candidates(name)
+                    if axis_distance(c.grasp, asset.p_OScm) <= self.config.max_com_offset_m]
+            self._near_com[name] = [g for g, ok in zip(near, closes_on_each(asset.mesh, near)) if ok]
         return self._near_com[name]
 
     def X_OG(self, grasp: Grasp) -> np.ndarray:

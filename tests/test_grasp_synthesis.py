@@ -18,7 +18,7 @@ from regrasp_tamp.grasp_synthesis import (
     pad_coverage,
     synthesize_grasps,
 )
-from regrasp_tamp.grasping import X_OG_from_grasp, closes_on
+from regrasp_tamp.grasping import X_OG_from_grasp, closes_on, closes_on_each
 from regrasp_tamp.operations import OperationChecker, OperationFailure
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.perception import PerceptionConfig, observe_objects
@@ -254,13 +254,16 @@ def test_placement_operation_checks_the_held_object(checker):
 def test_a_grasp_closes_only_on_the_object_between_its_contacts():
     """`closes_on`: the finger axis must meet the model between the contacts (2 mm margin): across a
     2 cm box it does; 1.5 mm outside its faces still does; beside the box, or with both contacts
-    on one side of it, the fingers close on nothing."""
+    on one side of it, the fingers close on nothing. `closes_on_each` gives the same verdicts at once."""
     box = trimesh.creation.box([0.02, 0.04, 0.02])
     down = np.array([0.0, 0.0, -1.0])
-    assert closes_on(box, Grasp(np.array([-0.01, 0.0, 0.0]), np.array([0.01, 0.0, 0.0]), down))
-    assert closes_on(box, Grasp(np.array([-0.0115, 0.0, 0.0]), np.array([0.0115, 0.0, 0.0]), down))
-    assert not closes_on(box, Grasp(np.array([-0.01, 0.0, 0.015]), np.array([0.01, 0.0, 0.015]), down))
-    assert not closes_on(box, Grasp(np.array([0.03, 0.0, 0.0]), np.array([0.05, 0.0, 0.0]), down))
+    grasps = [Grasp(np.array([-0.01, 0.0, 0.0]), np.array([0.01, 0.0, 0.0]), down),
+              Grasp(np.array([0.03, 0.0, 0.0]), np.array([0.05, 0.0, 0.0]), down),
+              Grasp(np.array([-0.0115, 0.0, 0.0]), np.array([0.0115, 0.0, 0.0]), down),
+              Grasp(np.array([-0.01, 0.0, 0.015]), np.array([0.01, 0.0, 0.015]), down)]
+    assert [closes_on(box, g) for g in grasps] == [True, False, True, False]
+    assert closes_on_each(box, grasps).tolist() == [True, False, True, False]
+    assert closes_on_each(box, []).shape == (0,)
 
 
 def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
