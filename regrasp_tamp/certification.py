@@ -33,8 +33,7 @@ class PhysicsCertification:
         (`recovers`, four tilted drops: most of the physics time; `recovery=False` leaves it to the
         caller). (The protocol lets a stable object move up to 3 cm / 30 deg: the rest pose, not
         the proposal, is where a later pick will find it.)"""
-        obj, support_asset, X_WS = self.oracle_frame(node, placement)
-        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
+        obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         if key not in self._rest_poses:
             with self.timer.time("placement_check"):
                 self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
@@ -51,8 +50,7 @@ class PhysicsCertification:
         tilt = self.config.recovery_tilt_deg
         if tilt <= 0.0:
             return True
-        obj, support_asset, X_WS = self.oracle_frame(node, placement)
-        key = (obj.name, support_asset and support_asset.name, X_WS.tobytes(), placement.X_WO.tobytes())
+        obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         if key not in self._recoveries:
             with self.timer.time("placement_check"):
                 self._recoveries[key] = bullet_oracle().recovers(obj, support_asset,
@@ -71,6 +69,12 @@ class PhysicsCertification:
             if not result.stable:
                 return None
         return X_WS @ result.X_SO_rest
+
+    def _keyed_frame(self, node: Node, placement: Placement):
+        """`oracle_frame` and a key for the verdicts on it (the two bodies and their poses)."""
+        obj, support_asset, X_WS = self.oracle_frame(node, placement)
+        return obj, support_asset, X_WS, (obj.name, support_asset and support_asset.name, X_WS.tobytes(),
+                                          placement.X_WO.tobytes())
 
     def oracle_frame(self, node: Node, placement: Placement):
         """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
