@@ -131,10 +131,10 @@ class GoalSteering:
                   placing: bool = False) -> list[Placement]:
         """The placements of `mover` where `grasp` passes its screen (the hand empty), or with
         `placing` the placing screen (the hand closed on it clear of the rest, too)."""
-        screen = self.checker.screen_place if placing else self.checker.screen_grasp
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
-            return [p for p in placements if screen(mover, grasp, p.X_WO) is None]
+            fails = self.checker.screen_grasps(mover, [grasp] * len(placements), [p.X_WO for p in placements], placing)
+            return [p for p, fail in zip(placements, fails) if fail is None]
 
     def _with_target_at(self, node: Node, placement: Placement) -> Node:
         """A node (not in the graph) like `node` with the hand empty and the target at `placement`."""
@@ -145,14 +145,20 @@ class GoalSteering:
     def _bridge_grasps(self, root: Node, goals: list[Placement]) -> list[Grasp]:
         """The best `turn_grasps` of the target's near-centre-of-mass grasps that pass the cheap
         placing screen at one of `goals` (they must put it down there)."""
-        grasps = self.near_com_grasps(self.target)
+        grasps, wanted = self.near_com_grasps(self.target), self.config.turn_grasps
         usable = np.zeros(len(grasps), bool)
+        chunk = 2 * wanted  # in rank order, until `wanted` are usable: the later ones cannot be among the best
         with self.timer.time("grasps"):
-            for goal in goals:
-                self.set_world(self._with_target_at(root, goal), hand_empty=True)
-                for k in np.flatnonzero(~usable):
-                    usable[k] = self.checker.screen_place(self.target, grasps[k], goal.X_WO) is None
-        return [g for g, ok in zip(grasps, usable) if ok][: self.config.turn_grasps]
+            for start in range(0, len(grasps), chunk):
+                for goal in goals:
+                    self.set_world(self._with_target_at(root, goal), hand_empty=True)
+                    todo = start + np.flatnonzero(~usable[start:start + chunk])
+                    fails = self.checker.screen_grasps(self.target, [grasps[k] for k in todo],
+                                                       [goal.X_WO] * len(todo), placing=True)
+                    usable[todo] = [fail is None for fail in fails]
+                if usable.sum() >= wanted:
+                    break
+        return [g for g, ok in zip(grasps, usable) if ok][:wanted]
 
     def bridges_to_goal(self, node: Node, placements: list[Placement]) -> list[bool]:
         """Per placement of the target: can a bridge grasp take it there (its screen passes)? All
@@ -164,9 +170,9 @@ class GoalSteering:
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
             for p in placements:
-                above = np.flatnonzero(self.from_above(p.X_WO, X_OGs))
-                out.append(any(self.checker.screen_grasp(self.target, self._bridges[k], p.X_WO) is None
-                               for k in above))
+                above = [self._bridges[k] for k in np.flatnonzero(self.from_above(p.X_WO, X_OGs))]
+                fails = self.checker.screen_grasps(self.target, above, [p.X_WO] * len(above), until_pass=True)
+                out.append(any(f is None for f in fails))
                 self._bridge_ok[p] = out[-1]
         return out
 

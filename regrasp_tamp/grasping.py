@@ -6,6 +6,8 @@ Frame G (the gripper's `grasp_frame`): origin at the midpoint of the contact poi
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from regrasp_tamp.scene import Grasp
@@ -15,13 +17,22 @@ GRIPPER_MAX_OPENING_M = 0.085
 
 def X_OG_from_grasp(grasp: Grasp) -> np.ndarray:
     """Pose of the gripper frame G in the object frame O (4x4) for the grasp."""
-    x = (grasp.p_Oq - grasp.p_Op) / grasp.width
-    z = grasp.d_O - np.dot(grasp.d_O, x) * x
-    z /= np.linalg.norm(z)
-    X = np.eye(4)
-    X[:3, 0], X[:3, 2] = x, z
-    X[:3, 1] = z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]  # z x x
-    X[:3, 3] = 0.5 * (grasp.p_Op + grasp.p_Oq)
+    return X_OGs_from_grasps([grasp])[0]
+
+
+def X_OGs_from_grasps(grasps: Sequence[Grasp]) -> np.ndarray:
+    """`X_OG_from_grasp` for each grasp (N, 4, 4)."""
+    p = np.array([g.p_Op for g in grasps], float).reshape(-1, 3)
+    q = np.array([g.p_Oq for g in grasps], float).reshape(-1, 3)
+    d = np.array([g.d_O for g in grasps], float).reshape(-1, 3)
+    x = (q - p) / np.linalg.norm(q - p, axis=1, keepdims=True)
+    z = d - np.einsum("ij,ij->i", d, x)[:, None] * x
+    z /= np.linalg.norm(z, axis=1, keepdims=True)
+    X = np.tile(np.eye(4), (len(p), 1, 1))
+    y = np.stack([z[:, 1] * x[:, 2] - z[:, 2] * x[:, 1], z[:, 2] * x[:, 0] - z[:, 0] * x[:, 2],
+                  z[:, 0] * x[:, 1] - z[:, 1] * x[:, 0]], axis=1)  # z x x (np.cross is slow on small arrays)
+    X[:, :3, 0], X[:, :3, 1], X[:, :3, 2] = x, y, z
+    X[:, :3, 3] = 0.5 * (p + q)
     return X
 
 

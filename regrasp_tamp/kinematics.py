@@ -82,37 +82,48 @@ def ur5_analytic_ik(X_DF: np.ndarray) -> np.ndarray:
 
     Angles are in (-pi, pi]ish (not wrapped); wrist-singular branches (sin q5 = 0) are skipped.
     """
+    q, valid = ur5_analytic_ik_batch(np.asarray(X_DF, float)[None])
+    return q[0][valid[0]]
+
+
+def ur5_analytic_ik_batch(X_DF: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`ur5_analytic_ik` for N flange poses X_DF (N, 4, 4) at once: every branch q (N, 8, 6) and
+    whether it is a solution (N, 8), in the order (shoulder, wrist, elbow) branch."""
     d1, _, _, d4, d5, d6 = UR5_DH_D
     _, a2, a3, _, _, _ = UR5_DH_A
-    R, p_F = X_DF[:3, :3], X_DF[:3, 3]
-    p5 = p_F - d6 * R[:, 2]  # wrist centre (origin of DH frame 5)
-    r = np.hypot(p5[0], p5[1])
-    if r < abs(d4) + 1e-12:
-        return np.zeros((0, 6))
-    phi, offset = np.arctan2(p5[1], p5[0]), np.arcsin(d4 / r)
-    solutions = []
-    for q1 in (phi + offset, phi + np.pi - offset):
-        s1, c1 = np.sin(q1), np.cos(q1)
-        c5 = R[0, 2] * s1 - R[1, 2] * c1  # z_F . z_1
-        if abs(c5) > 1.0 + 1e-9:
-            continue
-        R_D1 = np.array([[c1, 0.0, s1], [s1, 0.0, -c1], [0.0, 1.0, 0.0]])
-        M = R_D1.T @ R  # = Rz(q2 + q3 + q4) Ry(-q5) Rz(q6)
-        p1 = R_D1.T @ (p5 - np.array([0.0, 0.0, d1]))
-        for q5 in (np.arccos(np.clip(c5, -1, 1)), -np.arccos(np.clip(c5, -1, 1))):
-            sb = np.sin(-q5)
-            if abs(sb) < 1e-9:
-                continue
-            q234 = np.arctan2(M[1, 2] / sb, M[0, 2] / sb)
-            q6 = np.arctan2(M[2, 1] / sb, -M[2, 0] / sb)
-            x, y = p1[0] - d5 * np.sin(q234), p1[1] + d5 * np.cos(q234)
-            c3 = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3)
-            if abs(c3) > 1.0 + 1e-9:
-                continue
-            for q3 in (np.arccos(np.clip(c3, -1, 1)), -np.arccos(np.clip(c3, -1, 1))):
-                q2 = np.arctan2(y, x) - np.arctan2(a3 * np.sin(q3), a2 + a3 * np.cos(q3))
-                solutions.append([q1, q2, q3, q234 - q2 - q3, q5, q6])
-    return np.array(solutions).reshape(-1, 6)
+    R, p_F = X_DF[:, :3, :3], X_DF[:, :3, 3]
+    p5 = p_F - d6 * R[:, :, 2]  # wrist centre (origin of DH frame 5)
+    r = np.hypot(p5[:, 0], p5[:, 1])
+    ok_r = r >= abs(d4) + 1e-12
+    phi, offset = np.arctan2(p5[:, 1], p5[:, 0]), np.arcsin(np.clip(d4 / np.maximum(r, 1e-12), -1.0, 1.0))
+    q1 = np.stack([phi + offset, phi + np.pi - offset], axis=1)  # (N, 2)
+    s1, c1 = np.sin(q1), np.cos(q1)
+    c5 = R[:, None, 0, 2] * s1 - R[:, None, 1, 2] * c1  # z_F . z_1
+    ok5 = np.abs(c5) <= 1.0 + 1e-9
+    zero, one = np.zeros_like(c1), np.ones_like(c1)
+    R_D1 = np.stack([np.stack([c1, zero, s1], -1), np.stack([s1, zero, -c1], -1), np.stack([zero, one, zero], -1)],
+                    -2)  # (N, 2, 3, 3)
+    M = np.einsum("nbji,njk->nbik", R_D1, R)  # = Rz(q2 + q3 + q4) Ry(-q5) Rz(q6)
+    p1 = np.einsum("nbji,nj->nbi", R_D1, p5 - np.array([0.0, 0.0, d1]))
+    acos5 = np.arccos(np.clip(c5, -1, 1))
+    q5 = np.stack([acos5, -acos5], axis=2)  # (N, 2, 2)
+    sb = np.sin(-q5)
+    ok_sb = np.abs(sb) >= 1e-9
+    sb = np.where(ok_sb, sb, 1.0)
+    q234 = np.arctan2(M[:, :, None, 1, 2] / sb, M[:, :, None, 0, 2] / sb)
+    q6 = np.arctan2(M[:, :, None, 2, 1] / sb, -M[:, :, None, 2, 0] / sb)
+    x = p1[:, :, None, 0] - d5 * np.sin(q234)
+    y = p1[:, :, None, 1] + d5 * np.cos(q234)
+    c3 = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3)
+    ok3 = np.abs(c3) <= 1.0 + 1e-9
+    acos3 = np.arccos(np.clip(c3, -1, 1))
+    q3 = np.stack([acos3, -acos3], axis=3)  # (N, 2, 2, 2)
+    q2 = np.arctan2(y, x)[..., None] - np.arctan2(a3 * np.sin(q3), a2 + a3 * np.cos(q3))
+    shape = q3.shape
+    q = np.stack([np.broadcast_to(q1[:, :, None, None], shape), q2, q3, q234[..., None] - q2 - q3,
+                  np.broadcast_to(q5[..., None], shape), np.broadcast_to(q6[..., None], shape)], axis=-1)
+    valid = ok_r[:, None, None, None] & ok5[:, :, None, None] & ok_sb[..., None] & ok3[..., None]
+    return q.reshape(-1, 8, 6), np.broadcast_to(valid, shape).reshape(-1, 8)
 
 
 _TURNS = np.arange(-3.0, 4.0)  # 2-pi turns tried per joint: closed-form angles lie well within 7 pi
@@ -122,13 +133,20 @@ def wrap_into_box(q: np.ndarray, q_ref: np.ndarray, lower: np.ndarray = PLANNING
                   upper: np.ndarray = PLANNING_Q_UPPER) -> np.ndarray:
     """Per configuration of q (k, 6), its 2-pi equivalent inside [lower, upper] closest to q_ref;
     the rows (m, 6), m <= k, of the configurations whose every joint fits."""
+    wrapped, fits = _wrapped(q, q_ref, lower, upper)
+    return wrapped[fits]
+
+
+def _wrapped(q: np.ndarray, q_ref: np.ndarray, lower: np.ndarray = PLANNING_Q_LOWER,
+             upper: np.ndarray = PLANNING_Q_UPPER) -> tuple[np.ndarray, np.ndarray]:
+    """`wrap_into_box` for every row (k, 6), and whether the row fits (k,)."""
     q = np.asarray(q, float).reshape(-1, 6)
     candidates = q[:, :, None] + 2 * np.pi * _TURNS  # (k, 6, turns)
     eps = 2 * np.pi * 1e-9
     fits = (candidates >= lower[:, None] - eps) & (candidates <= upper[:, None] + eps)
     distance = np.where(fits, np.abs(candidates - np.asarray(q_ref, float)[:, None]), np.inf)
     best = np.take_along_axis(candidates, distance.argmin(axis=2)[:, :, None], axis=2)[:, :, 0]
-    return np.clip(best[fits.any(axis=2).all(axis=1)], lower, upper)
+    return np.clip(best, lower, upper), fits.any(axis=2).all(axis=1)
 
 
 def pose_error(X_a: np.ndarray, X_b: np.ndarray) -> tuple[float, float]:
@@ -163,11 +181,22 @@ class ArmIK:
 
     def analytic_solutions(self, X_WG: np.ndarray, q_ref: np.ndarray | None = None) -> np.ndarray:
         """Closed-form configurations (k, 6) inside the planning box reaching X_WG, nearest q_ref first."""
+        return self.analytic_solutions_batch(np.asarray(X_WG, float)[None], q_ref)[0]
+
+    def analytic_solutions_batch(self, X_WGs: np.ndarray, q_ref: np.ndarray | None = None) -> list[np.ndarray]:
+        """`analytic_solutions` for N poses X_WGs (N, 4, 4) of G in W, computed together."""
         q_ref = np.asarray(HOME_Q if q_ref is None else q_ref, float)
-        X_DF = np.linalg.inv(self.world.X_W_dh) @ X_WG @ np.linalg.inv(self.world.X_flange_G)
-        out = wrap_into_box(ur5_analytic_ik(X_DF), q_ref)
-        out = out[np.all(np.abs(ur5_dh_forward_kinematics(out) - X_DF) <= 1e-6 + 1e-5 * np.abs(X_DF), axis=(1, 2))]
-        return out[np.argsort(np.linalg.norm(out - q_ref, axis=1))] if len(out) else out
+        X_DFs = np.linalg.inv(self.world.X_W_dh) @ np.asarray(X_WGs, float) @ np.linalg.inv(self.world.X_flange_G)
+        q, valid = ur5_analytic_ik_batch(X_DFs)
+        wrapped, fits = _wrapped(q.reshape(-1, 6), q_ref)
+        wrapped, valid = wrapped.reshape(q.shape), valid & fits.reshape(valid.shape)
+        error = np.abs(ur5_dh_forward_kinematics(wrapped) - X_DFs[:, None])
+        valid &= np.all(error <= 1e-6 + 1e-5 * np.abs(X_DFs[:, None]), axis=(2, 3))
+        out = []
+        for q_k, ok in zip(wrapped, valid):
+            q_k = q_k[ok]
+            out.append(q_k[np.argsort(np.linalg.norm(q_k - q_ref, axis=1))] if len(q_k) else q_k)
+        return out
 
     def _program(self, X_WG: np.ndarray, with_collision: bool, min_distance_m: float):
         plant, cfg = self.world.plant, self.config

@@ -24,6 +24,7 @@ from __future__ import annotations
 import enum
 import time
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,7 +32,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, GripperProbe, HeldObject
 from regrasp_tamp.grasp_synthesis import GraspCandidate, GripperGeometry
-from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
+from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp, X_OGs_from_grasps
 from regrasp_tamp.kinematics import ArmIK, IkFailure, IkResult
 from regrasp_tamp.scene import Grasp, Scene
 
@@ -181,11 +182,15 @@ class OperationChecker:
 
     def gripper_in_table(self, X_WG: np.ndarray) -> bool:
         """Does a corner of the open gripper at X_WG lie inside the table's slab? (no IK needed)"""
+        return bool(self.grippers_in_table(np.asarray(X_WG)[None])[0])
+
+    def grippers_in_table(self, X_WGs: np.ndarray) -> np.ndarray:
+        """`gripper_in_table` for each pose X_WGs (N, 4, 4): (N,) bool."""
         if self._table is None:
-            return False
-        corners = self._corners_G @ X_WG[:3, :3].T + X_WG[:3, 3]
+            return np.zeros(len(X_WGs), bool)
+        corners = np.einsum("cj,nij->nci", self._corners_G, X_WGs[:, :3, :3]) + X_WGs[:, None, :3, 3]
         lower, upper = self._table
-        return bool(np.any(np.all((corners > lower) & (corners < upper), axis=1)))
+        return np.any(np.all((corners > lower) & (corners < upper), axis=2), axis=1)
 
     def gripper_collides(self, X_WG: np.ndarray, arrangement: dict[str, np.ndarray],
                          opening_m: float | None = None) -> bool:
@@ -289,18 +294,47 @@ class OperationChecker:
     def screen_grasp(self, name: str, grasp: Grasp, X_WO: np.ndarray | None = None) -> OperationFailure | None:
         """Cheap necessary test: the open gripper clear of the table's slab, then closed-form IK and one
         collision check per solution (no optimizer)."""
+        X_WO = self.world.object_pose(name) if X_WO is None else X_WO
+        return self.screen_grasps(name, [grasp], [X_WO])[0]
+
+    def screen_place(self, name: str, grasp: Grasp, X_WO: np.ndarray) -> OperationFailure | None:
+        """Cheap necessary test for `check_place`: `screen_grasp` (the open hand letting go), and the
+        hand still closed on the object (at the grasp's width) clear of everything else."""
+        return self.screen_grasps(name, [grasp], [X_WO], placing=True)[0]
+
+    def screen_grasps(self, name: str, grasps: Sequence[Grasp], X_WOs: Sequence[np.ndarray],
+                      placing: bool = False, until_pass: bool = False) -> list[OperationFailure | None]:
+        """`screen_grasp` (with `placing`, `screen_place`) of each pair (grasps[k], X_WOs[k]); the
+        frames, the table test and the closed-form IK of all pairs computed together. With
+        `until_pass`, the list ends at the first pair that passes."""
+        if not len(grasps):
+            return []
+        world = self.world
+        X_WOs = np.asarray(X_WOs, float).reshape(-1, 4, 4)
+        X_WGs = X_WOs @ X_OGs_from_grasps(grasps)
+        X_flips = X_WGs.copy()  # the fingers swapped: G turned by pi about its z axis
+        X_flips[:, :3, :2] *= -1.0
+        in_table = self.grippers_in_table(X_WGs)  # the flipped pose has the same corners
+        solutions = self.ik.analytic_solutions_batch(np.concatenate([X_WGs, X_flips]))
+        arrangement = world.arrangement()
+        others = {n: X for n, X in arrangement.items() if n != name}
+        out: list[OperationFailure | None] = []
+        for k, grasp in enumerate(grasps):
+            out.append(self._screened(name, grasp, X_WOs[k], X_WGs[k], bool(in_table[k]), arrangement, others,
+                                      np.concatenate([solutions[k], solutions[len(grasps) + k]]), placing))
+            if until_pass and out[-1] is None:
+                break
+        return out
+
+    def _screened(self, name: str, grasp: Grasp, X_WO: np.ndarray, X_WG: np.ndarray, in_table: bool,
+                  arrangement: dict[str, np.ndarray], others: dict[str, np.ndarray], solutions: np.ndarray,
+                  placing: bool) -> OperationFailure | None:
+        """The rest of `screen_grasps` for one pair, given its table test and closed-form solutions."""
         cfg, world = self.config, self.world
         if grasp.width > cfg.approach_opening_m - 2 * cfg.finger_clearance_m:
             return OperationFailure.TOO_WIDE
-        X_WO = world.object_pose(name) if X_WO is None else X_WO
-        X_WG = X_WO @ X_OG_from_grasp(grasp)
-        if self.gripper_in_table(X_WG):  # the flipped pose has the same corners
+        if in_table or self.gripper_collides(X_WG, {**arrangement, name: X_WO}):  # the flip has the same shape
             return OperationFailure.GRASP_IN_COLLISION
-        if self.gripper_collides(X_WG, {**world.arrangement(), name: X_WO}):  # and the same shape
-            return OperationFailure.GRASP_IN_COLLISION
-        X_flip = X_WG.copy()  # the fingers swapped: G turned by pi about its z axis
-        X_flip[:3, :2] *= -1.0
-        solutions = np.concatenate([self.ik.analytic_solutions(X_WG), self.ik.analytic_solutions(X_flip)])
         if not len(solutions):
             return OperationFailure.UNREACHABLE
         with world.scoped():
@@ -308,16 +342,9 @@ class OperationChecker:
             world.set_arrangement({name: X_WO})
             world.set_gripper_opening(cfg.approach_opening_m)
             free = any(world.is_collision_free(q) for q in solutions)  # most pass with the first
-        return None if free else OperationFailure.GRASP_IN_COLLISION
-
-    def screen_place(self, name: str, grasp: Grasp, X_WO: np.ndarray) -> OperationFailure | None:
-        """Cheap necessary test for `check_place`: `screen_grasp` (the open hand letting go), and the
-        hand still closed on the object (at the grasp's width) clear of everything else."""
-        failure = self.screen_grasp(name, grasp, X_WO)
-        if failure is not None:
-            return failure
-        others = {n: X for n, X in self.world.arrangement().items() if n != name}
-        if self.gripper_collides(X_WO @ X_OG_from_grasp(grasp), others, opening_m=grasp.width):
+        if not free:
+            return OperationFailure.GRASP_IN_COLLISION
+        if placing and self.gripper_collides(X_WG, others, opening_m=grasp.width):
             return OperationFailure.PLACE_IN_COLLISION
         return None
 

@@ -303,7 +303,8 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
             return out
         with self.timer.time("edges"):
             self.set_world(node, hand_empty=True)
-            fails = [tuple(self.checker.screen_grasp(mover, g, p.X_WO) is not None for g in grasps) for p in out]
+            fails = [tuple(f is not None for f in self.checker.screen_grasps(mover, grasps, [p.X_WO] * len(grasps)))
+                     for p in out]
         fails = [(*f[:-1], f[-1] or off) for f, off in zip(fails, self.on_non_goal_face(mover, out))]
         to_goal = self.faces_to_goal(node, mover, out)
         bridges = [False] * len(out)
@@ -335,8 +336,8 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                 if mover == self.target and self._bridges:  # and those that can put it down at a goal
                     bridges, taken = {id(g) for g in self._bridges}, set(order)
                     order += [k for k in range(len(grasps)) if k not in taken and id(grasps[k]) in bridges]
-                self._pick_grasps[key] = [grasps[k] for k in order
-                                          if self.checker.screen_grasp(mover, grasps[k], X_WO) is None]
+                fails = self.checker.screen_grasps(mover, [grasps[k] for k in order], [X_WO] * len(order))
+                self._pick_grasps[key] = [grasps[k] for k, fail in zip(order, fails) if fail is None]
         return self._pick_grasps[key]
 
     def near_com_grasps(self, name: str) -> list[Grasp]:

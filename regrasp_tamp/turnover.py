@@ -113,11 +113,10 @@ class TurnOverSteering:
     def from_above(self, X_WO: np.ndarray, X_OGs: list[np.ndarray]) -> np.ndarray:
         """Per grasp X_OG, whether it can take the object at X_WO from above: its approach z_G has
         z_W below -`min_approach_down` and the open gripper is clear of the table (no IK)."""
-        out = np.zeros(len(X_OGs), bool)
-        for k, X_OG in enumerate(X_OGs):
-            X_WG = X_WO @ X_OG
-            out[k] = X_WG[2, 2] < -self.config.min_approach_down and not self.checker.gripper_in_table(X_WG)
-        return out
+        if not len(X_OGs):
+            return np.zeros(0, bool)
+        X_WGs = X_WO @ np.asarray(X_OGs)
+        return (X_WGs[:, 2, 2] < -self.config.min_approach_down) & ~self.checker.grippers_in_table(X_WGs)
 
     def turn_graph(self, name: str) -> TurnGraph:
         """`name`'s resting faces on the table (`resting_faces` of its model's hull, as X_WO at a free
@@ -151,8 +150,8 @@ class TurnOverSteering:
         out = np.zeros(len(grasps), bool)
         for X in turns:
             todo = np.flatnonzero(~out & self.from_above(X, [self.X_OG(g) for g in grasps]))
-            for k in todo:
-                out[k] = self.checker.screen_grasp(name, grasps[k], X) is None
+            fails = self.checker.screen_grasps(name, [grasps[k] for k in todo], [X] * len(todo))
+            out[todo] = [fail is None for fail in fails]
         return out
 
     def reachable_faces(self, node: Node, mover: str) -> np.ndarray:

@@ -18,7 +18,7 @@ from regrasp_tamp.grasp_synthesis import (
     pad_coverage,
     synthesize_grasps,
 )
-from regrasp_tamp.grasping import X_OG_from_grasp, closes_on, closes_on_each
+from regrasp_tamp.grasping import X_OG_from_grasp, X_OGs_from_grasps, closes_on, closes_on_each
 from regrasp_tamp.operations import OperationChecker, OperationFailure
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.perception import PerceptionConfig, observe_objects
@@ -221,6 +221,38 @@ def test_placing_screen_rejects_only_placements_the_full_check_rejects(checker):
                     op = checker.check_place("spoon", grasp, X_WO)
                     failed += not op.success
     assert extra > 5 and failed == extra
+
+
+def test_screening_many_grasps_at_once_gives_each_pairs_verdict(checker):
+    """`screen_grasps` over (grasp, pose) pairs, with and without `placing`, gives what one call
+    per pair gives (verdicts of every kind among them), and `until_pass` stops at the first pass."""
+    world = checker.world
+    X_start = world.object_pose("spoon")
+    grasps, poses = [], []
+    far = X_start.copy()
+    far[:3, 3] = [1.5, 0.0, 0.1]  # out of the arm's reach
+    for other, dz in (("bowl", 0.03), ("box", 0.04), ("spoon", 0.0), (None, 0.0)):
+        X_WO = far.copy() if other is None else X_start.copy()
+        if other is not None:
+            X_WO[:3, 3] = world.object_pose(other)[:3, 3] + [0.0, 0.0, dz]
+        for x in (0.03, 0.06, 0.08):
+            p, _, q, _ = handle_contacts(x)
+            for d in approach_directions(p, q, 36):
+                grasps.append(Grasp(p, q, d))
+                poses.append(X_WO)
+    for placing in (False, True):
+        batch = checker.screen_grasps("spoon", grasps, poses, placing=placing)
+        screen = checker.screen_place if placing else checker.screen_grasp
+        assert batch == [screen("spoon", g, X) for g, X in zip(grasps, poses)]
+        assert {None, OperationFailure.GRASP_IN_COLLISION, OperationFailure.UNREACHABLE} <= set(batch)
+        assert placing == (OperationFailure.PLACE_IN_COLLISION in batch)
+    first = checker.screen_grasps("spoon", grasps, poses, until_pass=True)
+    assert first[-1] is None and None not in first[:-1] and first == batch[:len(first)]
+    X_OGs = X_OGs_from_grasps(grasps)
+    for grasp, X_OG in zip(grasps, X_OGs):
+        np.testing.assert_allclose(X_OG, X_OG_from_grasp(grasp), atol=1e-12)
+        np.testing.assert_allclose(X_OG[:3, :3] @ X_OG[:3, :3].T, np.eye(3), atol=1e-12)
+        np.testing.assert_allclose(X_OG[:3, 0] * grasp.width, grasp.p_Oq - grasp.p_Op, atol=1e-12)
 
 
 def yaw_pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:

@@ -12,6 +12,7 @@ from regrasp_tamp.kinematics import (
     IkFailure,
     pose_error,
     ur5_analytic_ik,
+    ur5_analytic_ik_batch,
     wrap_into_box,
 )
 from regrasp_tamp.robot import HOME_Q, ur5_dh_forward_kinematics
@@ -50,6 +51,33 @@ def test_closed_form_ik_inverts_the_dh_model():
     far = np.eye(4)
     far[:3, 3] = [2.0, 0.0, 0.0]
     assert len(ur5_analytic_ik(far)) == 0
+
+
+def test_closed_form_ik_of_many_poses_at_once_gives_each_poses_solutions():
+    """`ur5_analytic_ik_batch` keeps each pose's branches apart: per pose, the valid rows are that
+    pose's solutions in the same order, unreachable poses have none."""
+    rng = np.random.default_rng(1)
+    X = ur5_dh_forward_kinematics(rng.uniform(-np.pi, np.pi, (40, 6)))
+    X[::7, :3, 3] = [2.0, 0.0, 0.0]  # out of reach
+    q, valid = ur5_analytic_ik_batch(X)
+    assert q.shape == (40, 8, 6) and valid.shape == (40, 8)
+    assert not valid[::7].any() and valid[1:7].any(axis=1).all()
+    for X_k, q_k, valid_k in zip(X, q, valid):
+        np.testing.assert_allclose(q_k[valid_k], ur5_analytic_ik(X_k), atol=1e-12)
+        np.testing.assert_allclose(ur5_dh_forward_kinematics(q_k[valid_k]), np.broadcast_to(X_k, (valid_k.sum(), 4, 4)),
+                                   atol=1e-9)
+
+
+def test_analytic_solutions_of_many_poses_match_one_at_a_time(world, ik):
+    rng = np.random.default_rng(2)
+    X_WGs = np.array([world.X_WG(q) for q in rng.uniform(PLANNING_Q_LOWER, PLANNING_Q_UPPER, (12, 6))])
+    batch = ik.analytic_solutions_batch(X_WGs, HOME_Q)
+    assert sum(len(b) for b in batch) > 12
+    for X_WG, solutions in zip(X_WGs, batch):
+        single = ik.analytic_solutions(X_WG, HOME_Q)
+        np.testing.assert_allclose(solutions, single, atol=1e-12)
+        for q in solutions:
+            assert pose_error(world.X_WG(q), X_WG)[0] < 1e-6
 
 
 def random_free_configurations(world, n, seed=0):
