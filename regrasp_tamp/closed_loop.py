@@ -36,6 +36,7 @@ from regrasp_tamp.scene import Scene, SceneError, SceneObject
 from regrasp_tamp.streams import StageTimer
 
 REAIM_TOL = (0.002, 2.0)  # m, deg: a placement this far off plan gets its next pick re-aimed
+PLACE_DWELL_S = 1.0  # the arm waits this long after each place, so a drifted state is measured at rest
 MAX_SEGMENTS = 12  # a bound on stops; each re-aim is one pick further along, so plans never reach it
 
 
@@ -112,7 +113,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
     config = config or ExecutionConfig()
     stop_m, stop_deg = REAIM_TOL if reaim else (config.grasp_tol_m, config.grasp_tol_deg)
     watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, stop_m),
-                                   placement_tol_deg=min(config.placement_tol_deg, stop_deg))
+                                   placement_tol_deg=min(config.placement_tol_deg, stop_deg),
+                                   place_dwell_s=max(config.place_dwell_s, PLACE_DWELL_S))
     segments: list[tuple[Plan, Execution]] = []
     origins, origin = [], "planned"
     while True:

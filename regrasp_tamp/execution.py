@@ -62,6 +62,7 @@ class ExecutionConfig:
     squeeze_m: float = 0.025  # per finger: the closed hand is commanded this far past the contact (saturates the PD)
     grip_force_n: float = 100.0  # per finger, the force limit of the closing PD (40 N let hammers turn in the fingers)
     settle_s: float = 0.3  # the arm holds its start while the gripper takes a held object's weight
+    place_dwell_s: float = 0.0  # the arm holds still this long at the end of each place (the object comes to rest)
     monitor_dt_s: float = 0.02  # how often poses are checked during a step
     hold_tol_m: float = 0.02  # slip of the object in G that counts as "out of the hand"
     hold_tol_deg: float = 15.0
@@ -241,8 +242,12 @@ def _timeline(plan: Plan, scene: Scene, config: ExecutionConfig) -> _Timeline:
                 qs[-1], widths[-1] = traj.q[k], w_cmd[k]
                 continue
             times.append(t + rel[k]), qs.append(traj.q[k]), widths.append(w_cmd[k])
-        starts.append(t), durations.append(float(rel[-1]))
-        t += float(rel[-1])
+        duration = float(rel[-1])
+        if step.kind == "place" and config.place_dwell_s > 0.0:
+            duration += config.place_dwell_s
+            times.append(t + duration), qs.append(qs[-1]), widths.append(widths[-1])
+        starts.append(t), durations.append(duration)
+        t += duration
     times.append(t + 1.0), qs.append(qs[-1]), widths.append(widths[-1])  # the end, held still
     times = np.asarray(times)
     arm = PiecewisePolynomial.CubicShapePreserving(times, np.asarray(qs).T, zero_end_point_derivatives=True)
@@ -374,10 +379,10 @@ def _perturb(station: Station, context, scene: Scene, config: ExecutionConfig, s
             station.plant.SetFreeBodyPose(plant_context, station.object_body(obj.name), RigidTransform(X))
 
 
-def _run_step(i: int, step: Step, t0: float, simulator: Simulator, probe: _Probe, config: ExecutionConfig,
-              scene: Scene) -> StepRecord:
-    """Simulate step i (1-based) from t0 to its end and record what happened."""
-    name, duration, what = step.object_name, step.trajectory.duration, f"step {i} ({step.describe()})"
+def _run_step(i: int, step: Step, t0: float, duration: float, simulator: Simulator, probe: _Probe,
+              config: ExecutionConfig, scene: Scene) -> StepRecord:
+    """Simulate step i (1-based) over [t0, t0 + duration] and record what happened."""
+    name, what = step.object_name, f"step {i} ({step.describe()})"
     others = {o.name: probe.X_WO(o.name) for o in scene.objects if o.name != name}
     still_start, still_end = _still_interval(step)
     # Held: pick from the end of closing to the end; place from the start until the release begins.
@@ -459,9 +464,9 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
     simulator.AdvanceTo(config.settle_s)
     records: list[StepRecord] = []
     try:
-        for i, (step, t0) in enumerate(zip(plan.steps, timeline.starts), start=1):
+        for i, (step, t0, duration) in enumerate(zip(plan.steps, timeline.starts, timeline.durations), start=1):
             try:
-                records.append(_run_step(i, step, t0, simulator, probe, config, scene))
+                records.append(_run_step(i, step, t0, duration, simulator, probe, config, scene))
             except RuntimeError as err:  # e.g. an object flung off the table until its pose is no longer finite
                 message = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
                 return result(False, f"the simulation failed during step {i} ({step.describe()}): {message}",

@@ -167,6 +167,19 @@ def test_drift_stops_the_run_and_the_state_becomes_a_scene(teaser):
     assert len(once.segments) == 1 and once.success == execute(plan, scene).success
 
 
+def test_a_dwell_after_a_place_holds_the_arm_still_and_measures_the_placement_after_it(teaser):
+    scene, plan = teaser
+    place = plan.steps[0]
+    assert place.kind == "place"
+    config = ExecutionConfig(stop_on_drift=True, placement_tol_m=0.0)
+    runs = [execute(plan, scene, config=dataclasses.replace(config, place_dwell_s=dwell)) for dwell in (0.0, 0.5)]
+    for run, dwell in zip(runs, (0.0, 0.5)):
+        step = run.steps[0]
+        assert step.t_end_s - step.t_start_s == pytest.approx(place.trajectory.duration + dwell, abs=1e-6)
+        np.testing.assert_allclose(run.final_q, place.trajectory.q[-1], atol=0.01)  # the arm waited where it let go
+    assert runs[1].sim_time_s == pytest.approx(runs[0].sim_time_s + 0.5, abs=1e-6)
+
+
 def test_a_reaimed_pick_starts_where_the_arm_is_grasps_the_real_pose_and_rejoins_the_plan(teaser):
     from regrasp_tamp.closed_loop import reaimed
     from regrasp_tamp.collision import CollisionWorld
