@@ -138,12 +138,20 @@ def cmd_demo(args) -> int:
     if not plan.success:
         return 1
     plan.to_json(Path(args.html).with_suffix(".plan.json"))
-    if args.execute:
+    if args.execute and args.open_loop:
         from regrasp_tamp.execution import execute
 
-        print("[4/5] executing the plan in Drake's physics simulation")
+        print("[4/5] executing the plan in Drake's physics simulation (open loop)")
         execution = execute(plan, scene, seed=args.seed)
         print(f"      {'success' if execution.success else 'failure'}: {execution.reason}")
+    elif args.execute:
+        from regrasp_tamp.closed_loop import execute_closed_loop
+
+        print("[4/5] executing the plan in Drake's physics simulation, closed loop (a pick re-aimed, or a re-plan, "
+              "after a placement that drifts)")
+        looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed)
+        for line in looped.summary_lines():
+            print("      " + line)
     else:
         print("[4/5] execution skipped (--no-execute)")
     duration = record_plan(plan, scene, meshcat)
@@ -549,6 +557,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=float, default=60.0, help="per planning attempt (default 60 s)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--no-execute", dest="execute", action="store_false", help="plan and replay only")
+    p.add_argument("--open-loop", action="store_true", help="execute the plan as planned, without re-aims and re-plans")
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
     p.add_argument("scene", help="scene YAML")

@@ -51,7 +51,7 @@ CLOSED_TOL_M = 1e-3  # a planned opening within this of the grasp width means "c
 class ExecutionConfig:
     """Simulation, control gains and the tolerances that decide success."""
 
-    time_step_s: float = 0.002
+    time_step_s: float = 0.001  # at 2 ms light objects resting on rims jitter and creep (degrees in a second)
     contact_model: str = "hydroelastic_with_fallback"
     arm_kp: float = 400.0  # 1/s^2: the inverse dynamics scales the PD by the arm's mass matrix
     arm_kd: float = 40.0  # 1/s
@@ -177,12 +177,14 @@ class GripperController(LeafSystem):
     """Force-limited control of the two fingers (joint positions q = [q_left, q_right], each the
     distance of a finger's inner face from G, so the opening is w = q_left + q_right).
 
-    Per finger: f = clamp(kp (w_d - w) / 2 + kd (wdot_d - wdot) / 2, +-force_limit) opens, and a PD
-    on the midpoint offset c = (q_right - q_left) / 2 keeps the fingers centred on G."""
+    Per finger: f = clamp(kp (w_d - w) / 2 + kd (wdot_d - wdot) / 2, +-grip_force) opens, and a PD
+    on the midpoint offset c = (q_right - q_left) / 2 keeps the fingers centred on G, within the
+    actuators' `effort_limit` (above the grip force: a squeezing hand still keeps its centre, as the
+    coupled fingers of a real parallel gripper do, when gravity pulls the object along x_G)."""
 
-    def __init__(self, config: ExecutionConfig, force_limit_n: float):
+    def __init__(self, config: ExecutionConfig, grip_force_n: float, effort_limit_n: float):
         super().__init__()
-        self._config, self._force_limit = config, force_limit_n
+        self._config, self._force_limit, self._effort_limit = config, grip_force_n, max(effort_limit_n, grip_force_n)
         self._command = self.DeclareVectorInputPort("opening_command", 2)  # [w_d, wdot_d]
         self._state = self.DeclareVectorInputPort("gripper_state", 4)  # [q_l, q_r, v_l, v_r]
         self.DeclareVectorOutputPort("actuation", 2, self._calc)
@@ -201,7 +203,7 @@ class GripperController(LeafSystem):
         f_open = np.clip(f_open, -self._force_limit, self._force_limit)
         f_shift = -c.centring_kp * 0.5 * (q_r - q_l) - c.centring_kd * 0.5 * (v_r - v_l)  # along +x_G
         u = np.array([f_open - 0.5 * f_shift, f_open + 0.5 * f_shift])
-        output.SetFromVector(np.clip(u, -self._force_limit, self._force_limit))
+        output.SetFromVector(np.clip(u, -self._effort_limit, self._effort_limit))
 
 
 @dataclass(frozen=True)
@@ -301,9 +303,9 @@ def build_execution_diagram(plan: Plan, scene: Scene, config: ExecutionConfig,
 
     joints = [plant.GetJointByName(j, station.gripper) for j in GRIPPER_JOINTS]
     assert [j.position_start() for j in joints] == sorted(j.position_start() for j in joints)
-    force_limit = min([config.grip_force_n] + [plant.get_joint_actuator(i).effort_limit()
-                                               for i in plant.GetJointActuatorIndices(station.gripper)])
-    gripper = builder.AddNamedSystem("gripper_controller", GripperController(config, force_limit))
+    effort_limit = min(plant.get_joint_actuator(i).effort_limit() for i in plant.GetJointActuatorIndices(station.gripper))
+    gripper = builder.AddNamedSystem("gripper_controller", GripperController(
+        config, min(config.grip_force_n, effort_limit), effort_limit))
     opening_reference = builder.AddNamedSystem(
         "opening_reference", TrajectorySource(timeline.opening, output_derivative_order=1))
     builder.Connect(opening_reference.get_output_port(), gripper.command_input_port())

@@ -130,14 +130,21 @@ def test_pick_lifts_the_spoon_by_friction_and_reaches_the_target_grasp(box_pick,
 @pytest.mark.parametrize("grip_force_n", [100.0, 40.0])
 def test_the_closed_hand_squeezes_with_the_grip_force(grip_force_n):
     """Fingers commanded past the contact push (inward, negative opening force) with the grip force,
-    not more; centred fingers push alike."""
+    not more; centred fingers push alike. Off centre (both shifted 3 mm along +x_G, as gravity along
+    the closing axis pulls them), the squeezing hand still pushes back towards G: the centring force
+    comes on top of the grip force, within the actuators' limit."""
     config = ExecutionConfig(grip_force_n=grip_force_n)
-    controller = GripperController(config, force_limit_n=min(grip_force_n, 235.0))
+    controller = GripperController(config, grip_force_n=grip_force_n, effort_limit_n=235.0)
     context = controller.CreateDefaultContext()
-    width = 0.02
+    width, shift = 0.02, 0.003
     controller.command_input_port().FixValue(context, [width - 2 * config.squeeze_m, 0.0])
     controller.state_input_port().FixValue(context, [width / 2, width / 2, 0.0, 0.0])
     np.testing.assert_allclose(controller.get_output_port().Eval(context), [-grip_force_n, -grip_force_n])
+    controller.state_input_port().FixValue(context, [width / 2 - shift, width / 2 + shift, 0.0, 0.0])
+    f_left, f_right = controller.get_output_port().Eval(context)
+    # Joint forces open each finger; the left finger opens along -x_G, the right along +x_G.
+    assert f_right - f_left == pytest.approx(-config.centring_kp * shift, rel=1e-6)
+    assert min(f_left, f_right) < -grip_force_n and max(abs(f_left), abs(f_right)) <= 235.0
 
 
 def test_pick_without_closing_fails_naming_the_object(box_pick):
