@@ -303,7 +303,8 @@ def build_execution_diagram(plan: Plan, scene: Scene, config: ExecutionConfig,
 
     joints = [plant.GetJointByName(j, station.gripper) for j in GRIPPER_JOINTS]
     assert [j.position_start() for j in joints] == sorted(j.position_start() for j in joints)
-    effort_limit = min(plant.get_joint_actuator(i).effort_limit() for i in plant.GetJointActuatorIndices(station.gripper))
+    actuators = plant.GetJointActuatorIndices(station.gripper)
+    effort_limit = min(plant.get_joint_actuator(i).effort_limit() for i in actuators)
     gripper = builder.AddNamedSystem("gripper_controller", GripperController(
         config, min(config.grip_force_n, effort_limit), effort_limit))
     opening_reference = builder.AddNamedSystem(
