@@ -255,8 +255,8 @@ class ArmIK:
         # has no redundancy, so a colliding analytic solution cannot be repaired and the free ones
         # are the seeds worth solving from.
         seeds_free, colliding = [], []
-        for k, (X, _) in enumerate(targets):
-            for q in self.analytic_solutions(X, q_ref):
+        for k, solutions in enumerate(self.analytic_solutions_batch(np.array([X for X, _ in targets]), q_ref)):
+            for q in solutions:
                 free = not check_collision or (self.world.is_collision_free(q)
                                                and self.world.clearance_m(q) >= min_distance)
                 (seeds_free if free else colliding).append((q, k))
