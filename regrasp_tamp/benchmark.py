@@ -46,15 +46,15 @@ def benchmark_scenes(num: int, directory: Path = BENCH_SCENES_DIR, seed: int = B
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
                           closed_loop: bool = False, planner: PlannerConfig | None = None,
-                          models_dir: str | None = None) -> dict:
+                          models_dir: str | None = None, threads: int | None = None) -> dict:
     """One row per (scene, method) and a summary per method (`models_dir`: the learned sampler's
-    weights, default models/)."""
+    weights, default models/; `threads`: its torch threads, default `PLANNER_THREADS`)."""
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 
     planner = planner or PlannerConfig()
     scenes = benchmark_scenes(num_scenes)
-    samplers = {m: make_sampler(m, models_dir) for m in methods}
+    samplers = {m: make_sampler(m, models_dir, threads) for m in methods}
     rows = []
     for scene in tqdm(scenes, desc="regrasp benchmark", unit="scene"):
         for method, sampler in samplers.items():
@@ -102,4 +102,5 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
             if mine and key in mine[0]:
                 summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
     return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "planner": dataclasses.asdict(planner),
-            "models": str(models_dir or "models"), "summary": summary, "rows": rows}
+            "models": str(models_dir or "models"), "sampler_threads": getattr(samplers.get("learned"), "threads", None),
+            "summary": summary, "rows": rows}

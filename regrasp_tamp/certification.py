@@ -13,8 +13,12 @@ import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.plan import TABLE, Node, Placement
-from regrasp_tamp.stability import bullet_oracle, pose_change
+from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
+
+# `recovers`'s tilts checked as an edge is built: +-x_W caught 24 of the 27 failing poses of 7 benchmark
+# scenes (twentieth session; +x_W alone 19)
+EAGER_TILTS = 2
 
 
 class PhysicsCertification:
@@ -22,17 +26,17 @@ class PhysicsCertification:
 
     def init_certification(self) -> None:
         self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
-        self._recoveries: dict[tuple, bool] = {}  # `recovers`, per rest pose
+        self._recoveries: dict[tuple, bool] = {}  # (rest pose key, tilt axis) -> `recovers_from_tilt`
         self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
 
     def certified(self, node: Node, placement: Placement, recovery: bool = True) -> Placement | None:
         """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
         the scene's models), if it passes the protocol; a proposal that fails it by settling on the
         same support nearby (a tilted proposal that falls flat) gets a second check from its resting
-        pose. None if neither passes, or if the rest pose is a balanced one that a small tilt topples
-        (`recovers`, four tilted drops: most of the physics time; `recovery=False` leaves it to the
-        caller). (The protocol lets a stable object move up to 3 cm / 30 deg: the rest pose, not
-        the proposal, is where a later pick will find it.)"""
+        pose. None if neither passes, or if the rest pose is a balanced one that the first
+        `EAGER_TILTS` small tilts of `recovers` topple (`recovery=False` leaves that to the caller;
+        the other tilts wait for a candidate plan, `realise`). (The protocol lets a stable object move up to
+        3 cm / 30 deg: the rest pose, not the proposal, is where a later pick will find it.)"""
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         if key not in self._rest_poses:
             with self.timer.time("placement_check"):
@@ -43,19 +47,25 @@ class PhysicsCertification:
         rested = Placement(placement.object_name, placement.support, X_WO, placement.score)
         return rested if not recovery or self.recovers(node, rested) else None
 
-    def recovers(self, node: Node, placement: Placement) -> bool:
+    def recovers(self, node: Node, placement: Placement, all_tilts: bool = False) -> bool:
         """Whether a certified placement is a stable equilibrium, not a balanced one (a hammer standing
         on its handle, which a deterministic simulation may keep upright): `BulletOracle.recovers`
-        from tilts of `recovery_tilt_deg` (0: not checked); kept per rest pose."""
+        from tilts of `recovery_tilt_deg` (0: not checked), from the first `EAGER_TILTS` only unless
+        `all_tilts`; kept per rest pose and tilt. (A pose that fails mostly fails the first two,
+        +-x_W, while one that passes costs all four drops: the search asks for the first two as it
+        builds an edge, and `realise` for the rest only for a candidate plan's placements.)"""
         tilt = self.config.recovery_tilt_deg
         if tilt <= 0.0:
             return True
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
-        if key not in self._recoveries:
-            with self.timer.time("placement_check"):
-                self._recoveries[key] = bullet_oracle().recovers(obj, support_asset,
-                                                                 np.linalg.inv(X_WS) @ placement.X_WO, tilt_deg=tilt)
-        return self._recoveries[key]
+        for axis in range(len(TILT_AXES) if all_tilts else EAGER_TILTS):
+            if (key, axis) not in self._recoveries:
+                with self.timer.time("placement_check"):
+                    self._recoveries[key, axis] = bullet_oracle().recovers_from_tilt(
+                        obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO, axis, tilt_deg=tilt)
+            if not self._recoveries[key, axis]:
+                return False
+        return True
 
     def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
         """`certified`'s protocol checks of the object proposed at X_WO on a support at X_WS (the

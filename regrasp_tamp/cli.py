@@ -13,6 +13,7 @@ DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
 
 
 PLANNER_HELP = "set a PlannerConfig field (repeatable), e.g. --planner recovery_tilt_deg=5"
+THREADS_HELP = "torch threads of the learned sampler (default: 2, or 1 on a 1-core machine; 1 beside another job)"
 
 
 def _print_json(data, out: str | None = None) -> None:
@@ -114,7 +115,7 @@ def cmd_demo(args) -> int:
           + ", ".join(f"{name} {len(points)} points" for name, points in clouds.items()))
     station.diagram.ForcedPublish(context)
     show_point_clouds(meshcat, clouds)
-    sampler = make_sampler(args.sampler)
+    sampler = make_sampler(args.sampler, threads=args.threads)
     target_cloud = clouds[scene.target_object]
     threshold = PlannerConfig().threshold
     for support, cloud in clouds.items():
@@ -279,7 +280,7 @@ def cmd_solve(args) -> int:
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(args.scene)
-    sampler = make_sampler(args.sampler)
+    sampler = make_sampler(args.sampler, threads=args.threads)
     config = _planner_config(args, search=args.search, drake_check_plans=args.drake_check)
     plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
     for line in plan.summary_lines():
@@ -332,7 +333,8 @@ def cmd_bench(args) -> int:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
     planner = _planner_config(args, drake_check_plans=args.drake_check)
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
-                                   closed_loop=args.closed_loop, planner=planner, models_dir=args.models)
+                                   closed_loop=args.closed_loop, planner=planner, models_dir=args.models,
+                                   threads=args.threads)
     if args.json:
         _print_json(result, args.json)
     for method, s in result["summary"].items():
@@ -516,6 +518,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", action="append", metavar="KEY=VALUE", help=PLANNER_HELP)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_solve)
 
     p = sub.add_parser("bench", help="benchmarks: `bench regrasp` plans the held-out benchmark scenes")
@@ -531,6 +534,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("eval", help="evaluations: `eval placement` scores samplers on held-out pairs")
@@ -558,6 +562,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--no-execute", dest="execute", action="store_false", help="plan and replay only")
     p.add_argument("--open-loop", action="store_true", help="execute the plan as planned, without re-aims and re-plans")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
     p.add_argument("scene", help="scene YAML")

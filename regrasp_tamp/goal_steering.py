@@ -98,7 +98,8 @@ class GoalSteering:
     def _goals_among(self, root: Node, sampled: list[Placement], limit: int) -> list[Placement]:
         """Up to `limit` goals among the `sampled` placements of the target (certified; at most 3 x
         `limit` certified), the candidates whose target-grasp screen passes first. Only those that
-        are goals are asked whether they `recovers` from a tilt (most certified ones are not)."""
+        are goals are asked whether they `recovers` from every tilt (most certified ones are not; the
+        goals steer the search, so a goal that a later tilt topples must not take a place among them)."""
         found, certified = [], 0
         candidates = self.candidates(root, self.target, sampled)
         for placement in self._screened(root, self.target, self.scene.target_grasp, candidates):
@@ -109,7 +110,7 @@ class GoalSteering:
                 continue
             certified += 1
             at_goal = self._with_target_at(root, placement)
-            if self.goal_operation(at_goal) is not None and self.recovers(root, placement):
+            if self.goal_operation(at_goal) is not None and self.recovers(root, placement, all_tilts=True):
                 found.append(placement)
         return found
 

@@ -311,14 +311,13 @@ def synthesize_grasps(points: np.ndarray, X_WO: np.ndarray | None = None, *, poi
         free = np.flatnonzero(~blocked)
         coverage = pad_coverage(points_O, normals_O, centre, x, directions[free], pair.width, spacing, config)
         s_pads = np.clip(coverage / PAD_COVERAGE_SCALE_M2, 0.0, 1.0)
-        for a, s_pad in zip(free, s_pads):
-            d = directions[a]
-            R_OG = np.stack([x, np.cross(d, x), d], axis=1)
-            lowest = float(np.min((corners_G @ R_OG.T + centre) @ -down_O)) - floor
-            s_support = float(np.clip(1.0 + lowest / SUPPORT_CLEARANCE_SCALE_M, 0.0, 1.0))
-            s_top = 0.5 * (1.0 + d @ down_O)
-            score = 0.3 * s_fc + 0.3 * s_top + 0.1 * s_centre + 0.3 * s_support + 0.3 * s_pad
-            candidates.append(GraspCandidate(Grasp(pair.p_O, pair.q_O, d), float(score), pair.cone_margin_rad,
-                                             k, int(a)))
+        d = directions[free]
+        R_OGs = np.stack([np.broadcast_to(x, d.shape), np.cross(d, x), d], axis=2)  # (k, 3, 3), one per approach
+        lowest = np.min((corners_G @ R_OGs.transpose(0, 2, 1) + centre) @ -down_O, axis=1) - floor
+        s_support = np.clip(1.0 + lowest / SUPPORT_CLEARANCE_SCALE_M, 0.0, 1.0)
+        s_top = 0.5 * (1.0 + (d * down_O).sum(axis=1))  # rounds as one dot product per approach
+        scores = 0.3 * s_fc + 0.3 * s_top + 0.1 * s_centre + 0.3 * s_support + 0.3 * s_pads
+        candidates += [GraspCandidate(Grasp(pair.p_O, pair.q_O, d_a), float(score), pair.cone_margin_rad, k, int(a))
+                       for a, d_a, score in zip(free, d, scores)]
     candidates.sort(key=lambda c: -c.score)
     return GraspSynthesis(tuple(candidates), len(points), len(pairs), rejected, time.perf_counter() - start)

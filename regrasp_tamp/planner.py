@@ -416,16 +416,19 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         return path[::-1]
 
     def realise(self, goal: Node, goal_op: GraspOperation) -> list[Step] | None:
-        """Plan the arm motions of the path to `goal`; None (and the failed edge dropped) if one fails."""
+        """Plan the arm motions of the path to `goal`; None (and the failed edge dropped) if one fails.
+        Its placements must first recover from every tilt (`recovers`) and, with `drake_check_plans`,
+        hold in Drake."""
         path = self.path_to(goal)
         q = np.asarray(self.scene.q0, float)
         steps: list[Step] = []
-        if self.config.drake_check_plans:
-            for child in path[1:]:
-                edge = self.edges[child.id]
-                if not self.holds_in_drake(self.nodes[edge.parent], child.id, edge.placement):
-                    self.dead.add(child.id)
-                    return None
+        for child in path[1:]:
+            edge = self.edges[child.id]
+            parent = self.nodes[edge.parent]
+            if not self.recovers(parent, edge.placement, all_tilts=True) or (
+                    self.config.drake_check_plans and not self.holds_in_drake(parent, child.id, edge.placement)):
+                self.dead.add(child.id)
+                return None
         for parent, child in zip(path[:-1], path[1:]):
             edge = self.edges[child.id]
             self.set_world(parent)

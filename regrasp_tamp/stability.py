@@ -28,6 +28,7 @@ from regrasp_tamp.placement.data import GROUND, REASONS
 __all__ = ["GROUND", "REASONS", "BulletOracle", "Dynamics", "OracleConfig", "StabilityResult", "check_placement"]
 
 RAISE_M = 0.01
+TILT_AXES = np.array([[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]])  # `recovers`, in W
 _MAX_COMPOUND = 16
 
 
@@ -272,21 +273,24 @@ class BulletOracle:
                  tol_m: float = 0.01, tol_deg: float = 5.0) -> bool:
         """Whether the resting pose X_SO is a stable equilibrium, not a balanced one (a hammer standing
         on its handle, which a deterministic simulation may keep upright): released tilted by
-        +-`tilt_deg` about either horizontal axis through the centre of mass (raised clear of the
-        support), the object comes back to rest within `tol_m` / `tol_deg` of X_SO."""
+        +-`tilt_deg` about either horizontal axis through the centre of mass (`TILT_AXES`, raised clear
+        of the support), the object comes back to rest within `tol_m` / `tol_deg` of X_SO."""
+        return all(self.recovers_from_tilt(obj, support, X_SO, axis, tilt_deg, tol_m, tol_deg)
+                   for axis in range(len(TILT_AXES)))
+
+    def recovers_from_tilt(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, axis: int,
+                           tilt_deg: float = 3.0, tol_m: float = 0.01, tol_deg: float = 5.0) -> bool:
+        """`recovers` for one of its tilts: about `TILT_AXES[axis]` (in W)."""
         X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
         X_WO = X_WS @ X_SO
         p_WScm = X_WO[:3, :3] @ obj.p_OScm + X_WO[:3, 3]
         lift_m = 0.5 * float(np.max(obj.extents_m)) * np.sin(np.radians(tilt_deg)) + self.config.raise_m
-        for rotvec in np.radians(tilt_deg) * np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]]):
-            R = Rotation.from_rotvec(rotvec).as_matrix()
-            X_start = np.eye(4)
-            X_start[:3, :3] = R @ X_WO[:3, :3]
-            X_start[:3, 3] = R @ (X_WO[:3, 3] - p_WScm) + p_WScm + [0.0, 0.0, lift_m]
-            d_m, d_deg = pose_change(X_SO, self.drop(obj, support, np.linalg.inv(X_WS) @ X_start))
-            if d_m > tol_m or d_deg > tol_deg:
-                return False
-        return True
+        R = Rotation.from_rotvec(np.radians(tilt_deg) * TILT_AXES[axis]).as_matrix()
+        X_start = np.eye(4)
+        X_start[:3, :3] = R @ X_WO[:3, :3]
+        X_start[:3, 3] = R @ (X_WO[:3, 3] - p_WScm) + p_WScm + [0.0, 0.0, lift_m]
+        d_m, d_deg = pose_change(X_SO, self.drop(obj, support, np.linalg.inv(X_WS) @ X_start))
+        return d_m <= tol_m and d_deg <= tol_deg
 
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
               dynamics: Dynamics = NOMINAL) -> StabilityResult:

@@ -202,3 +202,30 @@ def test_a_placement_holds_in_drake_where_drake_brings_it_to_rest_there():
     lifted[2, 3] += 0.04
     assert not search.holds_in_drake(root, 2, Placement(target, f"{TABLE}@0", lifted, 0.9))
     assert search.holds_in_drake(root, 1, Placement(target, f"{TABLE}@0", lifted, 0.9))  # a child's verdict is kept
+
+
+def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candidate_plan(monkeypatch):
+    """`recovers` drops the resting pose from the +-x_W tilts when `certified` builds an edge, and from
+    the +-y_W tilts only when `realise` takes it into a candidate plan, which drops the child whose
+    placement one of them topples (before any motion is planned); each verdict is simulated once."""
+    from regrasp_tamp import stability
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.planner import Edge
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    search.turn_graph(target)
+    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    X_WO[2, 3] += 0.002
+    axes = []
+    monkeypatch.setattr(stability.bullet_oracle(), "recovers_from_tilt",
+                        lambda obj, support, X_SO, axis, **k: axes.append(axis) or axis != 3)  # -y_W topples it
+    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    assert resting is not None and axes == [0, 1]
+    child = search.add_node({**root.poses, target: resting.X_WO}, root.id, 1, supports=root.supports)
+    search.edges[child.id] = Edge(root.id, child.id, target, resting, None, None)
+    assert search.realise(child, None) is None and child.id in search.dead
+    assert axes == [0, 1, 2, 3]
+    assert not search.recovers(root, resting, all_tilts=True) and search.recovers(root, resting)
+    assert axes == [0, 1, 2, 3]

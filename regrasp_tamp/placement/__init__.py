@@ -1,5 +1,7 @@
 """Stable-placement prediction (numpy + torch only; nothing of Drake, the station or the planner)."""
 
+import os
+
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
 from regrasp_tamp.placement.cem import CEMConfig
 from regrasp_tamp.placement.clearance import ClearanceConfig
@@ -12,19 +14,22 @@ PLANNER_CEM = CEMConfig(refine_top_k=8)  # the planner queries often: refine the
 # cloud-based clearance check cost it planned scenes in the sixteenth session's A/B (docs/planner.md)
 # (it takes poses leaning on a mug's inner wall for poses inside the wall), so it is off there.
 PLANNER_CLEARANCE = ClearanceConfig(max_depth_m=None)
+# The planner runs one query at a time: its sampler takes both cores of a 2-core machine (more than
+# two threads were not measured; pass 1 when another job shares the machine).
+PLANNER_THREADS = min(2, os.cpu_count() or 1)
 
 
-def make_sampler(name: str, models_dir: str | None = None):
+def make_sampler(name: str, models_dir: str | None = None, threads: int | None = None):
     """A placement sampler for the planner by name: the learned one (the weights in `models_dir`,
     default the shipped ones; shown the object in all `INPUT_TURNS`, CEM on the 8 best proposals,
-    no clearance check) or a baseline."""
+    no clearance check, `threads` torch threads, default `PLANNER_THREADS`) or a baseline."""
     if name not in SAMPLERS:
         raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
     if name == "learned":
-        return (PlacementSampler.load(models_dir or MODELS_DIR, cem=PLANNER_CEM).with_input_turns(PLANNER_INPUT_TURNS)
-                .with_clearance(PLANNER_CLEARANCE))
+        sampler = PlacementSampler.load(models_dir or MODELS_DIR, cem=PLANNER_CEM, threads=threads or PLANNER_THREADS)
+        return sampler.with_input_turns(PLANNER_INPUT_TURNS).with_clearance(PLANNER_CLEARANCE)
     return {"random": RandomSampler, "heuristic": HeuristicSampler}[name]()
 
 
-__all__ = ["PLANNER_CLEARANCE", "SAMPLERS", "CEMConfig", "ClearanceConfig", "HeuristicSampler", "PlacementSampler",
-           "PlacementSamples", "RandomSampler", "make_sampler"]
+__all__ = ["PLANNER_CLEARANCE", "PLANNER_THREADS", "SAMPLERS", "CEMConfig", "ClearanceConfig", "HeuristicSampler",
+           "PlacementSampler", "PlacementSamples", "RandomSampler", "make_sampler"]
