@@ -52,11 +52,11 @@ class PolytopeSet:
     vertices: np.ndarray  # (V, 3)
     vertex_starts: np.ndarray  # (P,)
 
-    @property
+    @functools.cached_property
     def xy_min(self) -> np.ndarray:  # (P, 2)
         return np.minimum.reduceat(self.vertices[:, :2], self.vertex_starts, axis=0)
 
-    @property
+    @functools.cached_property
     def xy_max(self) -> np.ndarray:
         return np.maximum.reduceat(self.vertices[:, :2], self.vertex_starts, axis=0)
 
@@ -120,10 +120,16 @@ def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None) -> tupl
     pairs are cast, all at once."""
     if polys is None:
         return np.inf, 0.0
-    xy = points[:, None, :2]
-    point, part = np.nonzero(np.all((xy >= polys.xy_min[None]) & (xy <= polys.xy_max[None]), axis=2))
+    xy_min, xy_max, xy = polys.xy_min, polys.xy_max, points[:, :2]
+    parts = np.flatnonzero(np.all((xy_max >= xy.min(axis=0)) & (xy_min <= xy.max(axis=0)), axis=1))
+    if not len(parts):
+        return np.inf, 0.0
+    xy_min, xy_max = xy_min[parts], xy_max[parts]
+    near = np.flatnonzero(np.all((xy >= xy_min.min(axis=0)) & (xy <= xy_max.max(axis=0)), axis=1))
+    point, part = np.nonzero(np.all((xy[near, None] >= xy_min[None]) & (xy[near, None] <= xy_max[None]), axis=2))
     if not len(point):
         return np.inf, 0.0
+    point, part = near[point], parts[part]
     face_ends = np.append(polys.face_starts[1:], len(polys.normals))
     counts = (face_ends - polys.face_starts)[part]
     pair_starts = np.cumsum(counts) - counts
