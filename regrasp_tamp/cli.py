@@ -13,7 +13,7 @@ DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
 
 
 PLANNER_HELP = "set a PlannerConfig field (repeatable), e.g. --planner recovery_tilt_deg=5"
-THREADS_HELP = "torch threads of the learned sampler (default: 2, or 1 on a 1-core machine; 1 beside another job)"
+THREADS_HELP = "torch threads of the learned sampler (default 1; 2: faster on an idle 2-core machine, plans may differ)"
 
 
 def _print_json(data, out: str | None = None) -> None:

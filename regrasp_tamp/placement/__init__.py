@@ -1,7 +1,5 @@
 """Stable-placement prediction (numpy + torch only; nothing of Drake, the station or the planner)."""
 
-import os
-
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
 from regrasp_tamp.placement.cem import CEMConfig
 from regrasp_tamp.placement.clearance import ClearanceConfig
@@ -14,9 +12,10 @@ PLANNER_CEM = CEMConfig(refine_top_k=8)  # the planner queries often: refine the
 # cloud-based clearance check cost it planned scenes in the sixteenth session's A/B (docs/planner.md)
 # (it takes poses leaning on a mug's inner wall for poses inside the wall), so it is off there.
 PLANNER_CLEARANCE = ClearanceConfig(max_depth_m=None)
-# The planner runs one query at a time: its sampler takes both cores of a 2-core machine (more than
-# two threads were not measured; pass 1 when another job shares the machine).
-PLANNER_THREADS = min(2, os.cpu_count() or 1)
+# Torch threads of the planner's sampler. Two on an idle 2-core machine save 0.5-1.4 s of a scene's
+# sampling (twentieth session), but the sums come out in another order: the plans can differ from
+# one thread's (bench_11 lost its 7-step plan in 60 s), and beside another job two threads are slower.
+PLANNER_THREADS = 1
 
 
 def make_sampler(name: str, models_dir: str | None = None, threads: int | None = None):
