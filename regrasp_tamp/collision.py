@@ -165,7 +165,7 @@ class CollisionWorld:
         self._held: HeldObject | None = None
         self._attached = False
         self._parked_names: set[str] = set()
-        self._radii_cache: tuple[HeldObject | None, np.ndarray] | None = None
+        self._radii: dict[tuple, np.ndarray] = {}  # `sweep_radii` per held object and grasp (values)
         self._depth = self._chain_depths()
         held = scene.held_object
         if held is not None:
@@ -378,9 +378,12 @@ class CollisionWorld:
         from a point on its axis, l_i the distance between consecutive joint origins; the fingers are
         taken at both ends of their stroke.
         """
-        if self._radii_cache is None or self._radii_cache[0] is not self.held:
-            self._radii_cache = (self.held, self._compute_sweep_radii())
-        return self._radii_cache[1]
+        held = self.held
+        key = None if held is None else (held.name, held.grasp.p_Op.tobytes(), held.grasp.p_Oq.tobytes(),
+                                         held.grasp.d_O.tobytes())
+        if key not in self._radii:
+            self._radii[key] = self._compute_sweep_radii()
+        return self._radii[key]
 
     def _compute_sweep_radii(self) -> np.ndarray:
         plant = self.plant
