@@ -49,6 +49,22 @@ def test_farthest_point_sampling_spreads_and_ball_query_stays_in_radius():
     assert torch.equal(idx, farthest_point_sample(xyz.clone().requires_grad_(True), 16))
 
 
+def test_ball_query_groups_the_nearest_points_inside_the_radius_in_sparse_and_crowded_rows():
+    torch.manual_seed(1)
+    xyz = torch.rand(3, 300, 3) * torch.tensor([0.3, 0.3, 0.05])
+    centres = xyz[:, :40]
+    radius, k = 0.03, 8
+    d2 = torch.cdist(centres, xyz) ** 2
+    count = (d2 <= radius * radius).sum(-1)
+    assert (count > k).any() and (count < k).any()  # both kinds of rows are exercised
+    nearest_d2, nearest = d2.topk(k, dim=-1, largest=False)  # the plain definition
+    idx = ball_query(xyz, centres, radius, k)
+    assert idx.shape == (3, 40, k)
+    for b in range(3):
+        for s in range(40):
+            expected = set(nearest[b, s][nearest_d2[b, s] <= radius * radius].tolist())
+            assert set(idx[b, s].tolist()) == expected
+
 def test_network_shapes():
     gen = ProposalNet(SMALL_PROPOSAL).eval()
     T = gen(torch.randn(3, 128, 3) * 0.05, torch.randn(3, 128, 3) * 0.1, torch.randn(3, 5, 3))
