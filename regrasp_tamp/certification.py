@@ -15,6 +15,7 @@ from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
+from regrasp_tamp.stability_worker import tilt_verdicts
 
 # `recovers`'s tilts checked as an edge is built: +-x_W caught 24 of the 27 failing poses of 7 benchmark
 # scenes (twentieth session; +x_W alone 19)
@@ -58,12 +59,14 @@ class PhysicsCertification:
         if tilt <= 0.0:
             return True
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
-        for axis in range(len(TILT_AXES) if all_tilts else EAGER_TILTS):
-            if (key, axis) not in self._recoveries:
+        axes = range(len(TILT_AXES) if all_tilts else EAGER_TILTS)
+        for pair in (axes[i:i + 2] for i in range(0, len(axes), 2)):  # two at a time (`tilt_verdicts`)
+            todo = [axis for axis in pair if (key, axis) not in self._recoveries]
+            if todo:
                 with self.timer.time("placement_check"):
-                    self._recoveries[key, axis] = bullet_oracle().recovers_from_tilt(
-                        obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO, axis, tilt_deg=tilt)
-            if not self._recoveries[key, axis]:
+                    verdicts = tilt_verdicts(obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO, todo, tilt)
+                self._recoveries.update({(key, axis): ok for axis, ok in verdicts.items()})
+            if not all(self._recoveries.get((key, axis), False) for axis in pair):
                 return False
         return True
 

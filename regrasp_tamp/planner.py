@@ -35,6 +35,7 @@ from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOpera
 from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
+from regrasp_tamp.stability_worker import start_worker
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
@@ -522,6 +523,8 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
         from regrasp_tamp.placement import make_sampler
 
         sampler = make_sampler("learned")
+    if config.recovery_tilt_deg > 0.0:
+        start_worker()  # the second physics process starts while the cameras render
     with timer.time("perception"):
         observed, clouds_W = observe_scene(scene, clouds_W)
     graphs, failures = [], 0

@@ -148,8 +148,10 @@ class TurnOverSteering:
         `turn_yaws` angles? (the cheap `from_above` test first)."""
         turns = yaw_turns(X_WO, get_asset(self.assets[name]).p_OScm, self.config.turn_yaws)
         out = np.zeros(len(grasps), bool)
+        X_OGs = np.array([self.X_OG(g) for g in grasps]).reshape(-1, 4, 4)
         for X in turns:
-            todo = np.flatnonzero(~out & self.from_above(X, [self.X_OG(g) for g in grasps]))
+            todo = np.flatnonzero(~out)
+            todo = todo[self.from_above(X, X_OGs[todo])]
             fails = self.checker.screen_grasps(name, [grasps[k] for k in todo], [X] * len(todo))
             out[todo] = [fail is None for fail in fails]
         return out

@@ -138,3 +138,29 @@ def test_resuming_a_strided_dataset_with_more_pairs_renders_their_clouds(tmp_pat
     assert names - set(np.load(out / "clouds.npz").files), "the test needs a pair with a new object"
     dataset = generate_dataset("test", out, workers=1, limit=3, config=SMALL, progress=False)
     assert all(dataset.views(name).shape == (4, 1024, 3) for name in names)
+
+
+def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle):
+    """`tilt_verdicts` simulates every second tilt in the worker process; its verdicts are the ones
+    this process finds, for a pose that recovers from every tilt and one that some topple."""
+    import time
+
+    from regrasp_tamp import stability_worker
+
+    worker = stability_worker._worker()
+    if worker is None:
+        pytest.skip("the physics worker is turned off (REGRASP_PHYSICS_WORKER=0)")
+    deadline = time.monotonic() + 60.0
+    while not worker.available() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert worker.available(), "the physics worker did not start"
+    hammer, mug = get_asset("hammer_00"), get_asset("mug_00")
+    upright = pose([0, 0, -hammer.mesh.bounds[0, 0]], [0, -np.pi / 2, 0])
+    for obj, support, X_SO in ((hammer, None, pose([0, 0, 0])), (hammer, None, upright),
+                               (mug, None, pose([0, 0, 0]))):
+        sent = worker.sent
+        verdicts = stability_worker.tilt_verdicts(obj, support, X_SO, [0, 1, 2, 3], 3.0)
+        assert worker.sent == sent + 2  # the worker simulated two of the four
+        assert verdicts == {axis: oracle.recovers_from_tilt(obj, support, X_SO, axis, tilt_deg=3.0)
+                            for axis in range(4)}
+    assert not all(stability_worker.tilt_verdicts(hammer, None, upright, [0, 1, 2, 3], 3.0).values())

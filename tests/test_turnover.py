@@ -208,7 +208,7 @@ def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candi
     """`recovers` drops the resting pose from the +-x_W tilts when `certified` builds an edge, and from
     the +-y_W tilts only when `realise` takes it into a candidate plan, which drops the child whose
     placement one of them topples (before any motion is planned); each verdict is simulated once."""
-    from regrasp_tamp import stability
+    from regrasp_tamp import certification
     from regrasp_tamp.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.plan import TABLE, Placement
     from regrasp_tamp.planner import Edge
@@ -219,8 +219,8 @@ def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candi
     X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
     X_WO[2, 3] += 0.002
     axes = []
-    monkeypatch.setattr(stability.bullet_oracle(), "recovers_from_tilt",
-                        lambda obj, support, X_SO, axis, **k: axes.append(axis) or axis != 3)  # -y_W topples it
+    monkeypatch.setattr(certification, "tilt_verdicts",  # -y_W topples it
+                        lambda obj, support, X_SO, todo, tilt: axes.extend(todo) or {a: a != 3 for a in todo})
     resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
     assert resting is not None and axes == [0, 1]
     child = search.add_node({**root.poses, target: resting.X_WO}, root.id, 1, supports=root.supports)
