@@ -15,7 +15,7 @@ from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
-from regrasp_tamp.stability_worker import tilt_verdicts
+from regrasp_tamp.stability_worker import Pending, in_worker, tilt_verdicts
 
 # `recovers`'s tilts checked as an edge is built: +-x_W caught 24 of the 27 failing poses of 7 benchmark
 # scenes (twentieth session; +x_W alone 19)
@@ -27,26 +27,44 @@ class PhysicsCertification:
 
     def init_certification(self) -> None:
         self._rest_poses: dict[tuple, np.ndarray | None] = {}  # `certified`: the same check, at another node
+        self._ahead: dict[tuple, Pending] = {}  # `certified`'s checks under way in the physics worker
         self._recoveries: dict[tuple, bool] = {}  # (rest pose key, tilt axis) -> `recovers_from_tilt`
         self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
 
-    def certified(self, node: Node, placement: Placement, recovery: bool = True) -> Placement | None:
+    def certified(self, node: Node, placement: Placement, recovery: bool = True,
+                  ahead: Placement | None = None) -> Placement | None:
         """The placement moved to where physics brings it to rest (the dataset's PyBullet protocol, on
         the scene's models), if it passes the protocol; a proposal that fails it by settling on the
         same support nearby (a tilted proposal that falls flat) gets a second check from its resting
         pose. None if neither passes, or if the rest pose is a balanced one that the first
         `EAGER_TILTS` small tilts of `recovers` topple (`recovery=False` leaves that to the caller;
         the other tilts wait for a candidate plan, `realise`). (The protocol lets a stable object move up to
-        3 cm / 30 deg: the rest pose, not the proposal, is where a later pick will find it.)"""
+        3 cm / 30 deg: the rest pose, not the proposal, is where a later pick will find it.)
+        `ahead`: the placement the caller will likely ask about next, checked meanwhile in the
+        physics worker (`stability_worker.in_worker`)."""
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         if key not in self._rest_poses:
             with self.timer.time("placement_check"):
-                self._rest_poses[key] = self._rest_pose(obj, support_asset, X_WS, placement.X_WO)
+                if ahead is not None:
+                    self._check_ahead(node, ahead)
+                pending = self._ahead.pop(key, None)
+                X_SO = np.linalg.inv(X_WS) @ placement.X_WO
+                X_SO_rest = pending.result() if pending is not None else \
+                    bullet_oracle().rest_pose(obj, support_asset, X_SO, self.config.max_settle_shift_m)
+                self._rest_poses[key] = None if X_SO_rest is None else X_WS @ X_SO_rest
         X_WO = self._rest_poses[key]
         if X_WO is None:
             return None
         rested = Placement(placement.object_name, placement.support, X_WO, placement.score)
         return rested if not recovery or self.recovers(node, rested) else None
+
+    def _check_ahead(self, node: Node, placement: Placement) -> None:
+        obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
+        if key not in self._rest_poses and key not in self._ahead:
+            pending = in_worker("rest_pose", obj, support_asset, np.linalg.inv(X_WS) @ placement.X_WO,
+                                self.config.max_settle_shift_m)
+            if pending is not None:
+                self._ahead[key] = pending
 
     def recovers(self, node: Node, placement: Placement, all_tilts: bool = False) -> bool:
         """Whether a certified placement is a stable equilibrium, not a balanced one (a hammer standing
@@ -69,19 +87,6 @@ class PhysicsCertification:
             if not all(self._recoveries.get((key, axis), False) for axis in pair):
                 return False
         return True
-
-    def _rest_pose(self, obj, support_asset, X_WS: np.ndarray, X_WO: np.ndarray) -> np.ndarray | None:
-        """`certified`'s protocol checks of the object proposed at X_WO on a support at X_WS (the
-        oracle sees these two bodies only, so the search's nodes that share them share the verdict)."""
-        result = bullet_oracle().check(obj, support_asset, np.linalg.inv(X_WS) @ X_WO)
-        if not result.stable:
-            if (result.reason not in ("toppled", "slid", "not_settled")
-                    or result.object_translation_m > self.config.max_settle_shift_m):
-                return None
-            result = bullet_oracle().check(obj, support_asset, result.X_SO_rest)
-            if not result.stable:
-                return None
-        return X_WS @ result.X_SO_rest
 
     def _keyed_frame(self, node: Node, placement: Placement):
         """`oracle_frame` and a key for the verdicts on it (the two bodies and their poses)."""

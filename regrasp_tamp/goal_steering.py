@@ -102,10 +102,11 @@ class GoalSteering:
         goals steer the search, so a goal that a later tilt topples must not take a place among them)."""
         found, certified = [], 0
         candidates = self.candidates(root, self.target, sampled)
-        for placement in self._screened(root, self.target, self.scene.target_grasp, candidates):
+        screened = self._screened(root, self.target, self.scene.target_grasp, candidates)
+        for placement, ahead in zip(screened, screened[1:] + [None]):
             if len(found) >= limit or certified >= 3 * limit:
                 break
-            placement = self.certified(root, placement, recovery=False)
+            placement = self.certified(root, placement, recovery=False, ahead=ahead)
             if placement is None:
                 continue
             certified += 1
@@ -223,6 +224,5 @@ class GoalSteering:
         if X_now is None or X_start is None or not np.allclose(X_now, X_start, atol=1e-6):
             return []
         return [g for g in self._goals if g.support == support]
-
 
 __all__ = ["GoalSteering"]

@@ -212,12 +212,12 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         candidates = self.candidates(node, mover, sampled)
         if mover == self.target:
             candidates = self.goals_on(node, support) + candidates
-        for ranked in candidates:
+        for ranked, ahead in zip(candidates, candidates[1:] + [None]):
             if taken >= self.config.placements_per_support or time.perf_counter() > self.deadline:
                 return
             if not self.graspable_at(node, mover, ranked.X_WO):
                 continue
-            placement = self.certified(node, ranked) if self.config.certify_placements else ranked
+            placement = self.certified(node, ranked, ahead=ahead) if self.config.certify_placements else ranked
             if placement is None:
                 continue
             taken += 1

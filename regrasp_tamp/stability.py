@@ -292,6 +292,19 @@ class BulletOracle:
         d_m, d_deg = pose_change(X_SO, self.drop(obj, support, np.linalg.inv(X_WS) @ X_start))
         return d_m <= tol_m and d_deg <= tol_deg
 
+    def rest_pose(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, max_shift_m: float) -> np.ndarray | None:
+        """Where the object released at X_SO comes to rest (X_SO) if the protocol passes it there; one
+        that fails by coming to rest within `max_shift_m` (toppled, slid or still moving: a tilted
+        proposal that falls flat) gets a second check from its resting pose. None if neither passes."""
+        result = self.check(obj, support, X_SO)
+        if not result.stable:
+            if result.reason not in ("toppled", "slid", "not_settled") or result.object_translation_m > max_shift_m:
+                return None
+            result = self.check(obj, support, result.X_SO_rest)
+            if not result.stable:
+                return None
+        return result.X_SO_rest
+
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
               dynamics: Dynamics = NOMINAL) -> StabilityResult:
         c = self.config

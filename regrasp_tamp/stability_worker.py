@@ -1,11 +1,12 @@
-"""The oracle's tilted drops (`BulletOracle.recovers_from_tilt`) two at a time: every second one in
-a second PyBullet process while this process simulates the others (the planner runs on one core
-of a two-core machine).
+"""A second PyBullet process for the planner's physics checks (the planner runs on one core of a
+two-core machine): every second tilted drop of `BulletOracle.recovers_from_tilt` (`tilt_verdicts`),
+and the next candidate's `BulletOracle.rest_pose` while this process checks the current one
+(`in_worker`).
 
 PyBullet's trials do not depend on what a process simulated before (each creates its bodies
-afresh), so a verdict of the second process is the one this process would have found, and the
-plans are the same with the worker, without it, or while it is still starting (the drops are then
-all simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
+afresh), so an answer of the second process is the one this process would have found, and the
+plans are the same with the worker, without it, or while it is still starting (everything is then
+simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
 """
 
 from __future__ import annotations
@@ -28,13 +29,15 @@ _READY = b"ready\n"
 
 
 class _Worker:
-    """The second process, fed pickled requests on its stdin; usable once it has said it is ready."""
+    """The second process, fed numbered, pickled requests on its stdin; usable once it has said it is
+    ready. Replies are kept by number until they are asked for."""
 
     def __init__(self):
         self.process = subprocess.Popen([sys.executable, "-m", __name__], stdin=subprocess.PIPE,
                                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
         self.ready = False
-        self.sent = 0  # requests are numbered, and each reply carries its number
+        self.sent = 0
+        self.replies: dict[int, object] = {}
         atexit.register(self.close)
 
     def available(self) -> bool:
@@ -50,13 +53,11 @@ class _Worker:
         self.process.stdin.flush()
         return self.sent
 
-    def result(self, number: int) -> bool:
-        """The reply to request `number` (replies to earlier requests, left unread when an error
-        interrupted their caller, are skipped)."""
-        while True:
-            replied, verdict = pickle.load(self.process.stdout)
-            if replied == number:
-                return bool(verdict)
+    def result(self, number: int):
+        while number not in self.replies:
+            replied, value = pickle.load(self.process.stdout)
+            self.replies[replied] = value
+        return self.replies.pop(number)
 
     def close(self) -> None:
         if self.process.poll() is None:
@@ -82,52 +83,69 @@ def start_worker() -> None:
     _worker()
 
 
+def _run(method: str, obj: str, support: str | None, X_SO: np.ndarray, *args):
+    """`bullet_oracle().method(...)` with the assets named."""
+    return getattr(bullet_oracle(), method)(get_asset(obj), support and get_asset(support), X_SO, *args)
+
+
+class Pending:
+    """An oracle call sent to the worker; `result()` waits for its answer (simulated here instead if
+    the worker has died)."""
+
+    def __init__(self, worker: _Worker, request: tuple):
+        self.worker, self.request = worker, request
+        self.number = worker.submit(request)
+
+    def result(self):
+        try:
+            return self.worker.result(self.number)
+        except (OSError, EOFError, pickle.UnpicklingError):
+            return _run(*self.request)
+
+
+def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, *args) -> Pending | None:
+    """`bullet_oracle().method(obj, support, X_SO, *args)` started in the worker (`recovers_from_tilt`
+    or `rest_pose`), or None when the worker is not ready."""
+    worker = _worker()
+    if worker is None or not worker.available():
+        return None
+    try:
+        return Pending(worker, (method, obj.name, support and support.name, X_SO, *args))
+    except OSError:  # the worker has died
+        return None
+
+
 def tilt_verdicts(obj: Asset, support: Asset | None, X_SO: np.ndarray, axes: Sequence[int],
                   tilt_deg: float) -> dict[int, bool]:
     """`bullet_oracle().recovers_from_tilt` of the resting pose X_SO for `axes`: all of them, every
     second one in the worker, when it is ready; else here, in order, up to the first that fails."""
-
-    def local(axis: int) -> bool:
-        return bullet_oracle().recovers_from_tilt(obj, support, X_SO, axis, tilt_deg=tilt_deg)
-
-    worker = _worker()
-    remote: dict[int, int] = {}  # axis -> request number
-    if worker is not None and worker.available():
-        try:
-            for axis in axes[1::2]:
-                remote[axis] = worker.submit((obj.name, support and support.name, X_SO, axis, tilt_deg))
-        except OSError:  # the worker died: simulate them here
-            remote = {}
+    remote = {axis: in_worker("recovers_from_tilt", obj, support, X_SO, axis, tilt_deg) for axis in axes[1::2]}
+    remote = {axis: pending for axis, pending in remote.items() if pending is not None}
     verdicts: dict[int, bool] = {}
     for axis in axes:
         if axis not in remote:
-            verdicts[axis] = local(axis)
+            verdicts[axis] = bullet_oracle().recovers_from_tilt(obj, support, X_SO, axis, tilt_deg)
             if not remote and not verdicts[axis]:
                 return verdicts
-    for axis, number in remote.items():
-        try:
-            verdicts[axis] = worker.result(number)
-        except (OSError, EOFError, pickle.UnpicklingError):
-            verdicts[axis] = local(axis)
+    verdicts.update({axis: bool(pending.result()) for axis, pending in remote.items()})
     return {axis: verdicts[axis] for axis in axes}
 
 
 def _serve() -> None:
-    """The worker's loop: a request (object, support or None, X_SO, axis, tilt) in, a verdict out."""
+    """The worker's loop: a numbered request (method, object, support or None, X_SO, *args) in, the
+    numbered answer out."""
     replies = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # PyBullet prints to stdout: keep it off the replies
     requests = sys.stdin.buffer
-    oracle = bullet_oracle()
+    bullet_oracle()
     replies.write(_READY)
     replies.flush()
     while True:
         try:
-            number, (obj, support, X_SO, axis, tilt_deg) = pickle.load(requests)
+            number, request = pickle.load(requests)
         except EOFError:
             return
-        verdict = oracle.recovers_from_tilt(get_asset(obj), support and get_asset(support), X_SO, axis,
-                                            tilt_deg=tilt_deg)
-        pickle.dump((number, verdict), replies)
+        pickle.dump((number, _run(*request)), replies)
         replies.flush()
 
 
@@ -135,4 +153,4 @@ if __name__ == "__main__":
     _serve()
 
 
-__all__ = ["start_worker", "tilt_verdicts"]
+__all__ = ["Pending", "in_worker", "start_worker", "tilt_verdicts"]

@@ -141,8 +141,9 @@ def test_resuming_a_strided_dataset_with_more_pairs_renders_their_clouds(tmp_pat
 
 
 def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle):
-    """`tilt_verdicts` simulates every second tilt in the worker process; its verdicts are the ones
-    this process finds, for a pose that recovers from every tilt and one that some topple."""
+    """`tilt_verdicts` simulates every second tilt in the worker process, and `in_worker` any
+    oracle call: its answers are the ones this process finds, bit for bit (tilts that a pose
+    recovers from and ones that topple it; rest poses)."""
     import time
 
     from regrasp_tamp import stability_worker
@@ -164,3 +165,10 @@ def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle):
         assert verdicts == {axis: oracle.recovers_from_tilt(obj, support, X_SO, axis, tilt_deg=3.0)
                             for axis in range(4)}
     assert not all(stability_worker.tilt_verdicts(hammer, None, upright, [0, 1, 2, 3], 3.0).values())
+    tilted_on_mug = pose([0, 0, mug.extents_m[2] + 0.01], [0.3, 0, 0])  # falls flat onto the rim: a second check
+    for obj, support, X_SO in ((hammer, None, pose([0, 0, 0.003], [0.2, 0, 0])),
+                               (get_asset("spoon_00"), mug, tilted_on_mug)):
+        pending = stability_worker.in_worker("rest_pose", obj, support, X_SO, 0.05)
+        here = oracle.rest_pose(obj, support, X_SO, 0.05)
+        there = pending.result()
+        assert (here is None and there is None) or np.array_equal(here, there)
