@@ -72,26 +72,13 @@ def gather(points: torch.Tensor, indices: torch.Tensor) -> torch.Tensor:
 
 
 def ball_query(xyz: torch.Tensor, centres: torch.Tensor, radius: float, k: int) -> torch.Tensor:
-    """Indices (B, S, k) of the k nearest points within `radius` of each centre, or of all of them
-    where there are fewer, padded with one of them (every centre is itself a point, so none is
-    empty). The groups are max-pooled, so only each row's set of indices matters: for the rows
-    with at most k points inside, that set is found without a top-k over all N points."""
+    """Indices (B, S, k) of up to k points within `radius` of each centre; short neighbourhoods
+    repeat their nearest point (every centre is itself a point, so none is empty)."""
     d2 = torch.cdist(centres, xyz) ** 2  # (B, S, N)
-    B, S, N = d2.shape
-    k = min(k, N)
-    row, col = (d2 <= radius * radius).view(B * S, N).nonzero(as_tuple=True)  # row-major order
-    count = torch.bincount(row, minlength=B * S)
-    rank = torch.arange(len(row), device=d2.device) - (torch.cumsum(count, 0) - count)[row]
-    first = rank < k
-    idx = torch.zeros(B * S, k, dtype=torch.long, device=d2.device)
-    idx[row[first], rank[first]] = col[first]
-    idx = torch.where(torch.arange(k, device=d2.device) < count.unsqueeze(-1), idx, idx[:, :1])
-    crowded = ((count > k) | (count == 0)).nonzero(as_tuple=True)[0]
-    if len(crowded):
-        nearest_d2, nearest = d2.view(B * S, N)[crowded].topk(k, dim=-1, largest=False)
-        outside = nearest_d2 > radius * radius
-        idx[crowded] = torch.where(outside, nearest[..., :1].expand_as(nearest), nearest)
-    return idx.view(B, S, k)
+    k = min(k, xyz.shape[1])
+    nearest_d2, nearest = d2.topk(k, dim=-1, largest=False)
+    outside = nearest_d2 > radius * radius
+    return torch.where(outside, nearest[..., :1].expand_as(nearest), nearest)
 
 
 class SharedMLP(nn.Sequential):
