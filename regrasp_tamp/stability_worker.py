@@ -1,5 +1,5 @@
-"""A second PyBullet process for the planner's physics checks (the planner runs on one core of a
-two-core machine): every second tilted drop of `BulletOracle.recovers_from_tilt` (`tilt_verdicts`),
+"""A second PyBullet process for the planner's physics checks (the planner itself runs in one
+thread): every second tilted drop of `BulletOracle.recovers_from_tilt` (`tilt_verdicts`),
 and the next candidate's `BulletOracle.rest_pose` while this process checks the current one
 (`in_worker`).
 

@@ -17,20 +17,29 @@ _EXPORTS = {"HeuristicSampler": "baselines", "RandomSampler": "baselines", "CEMC
             "PlacementSamples": "sampler"}
 
 
+def _planner_cem():
+    """The planner queries often: CEM refines the 8 best proposals only."""
+    from regrasp_tamp.placement.cem import CEMConfig
+
+    return CEMConfig(refine_top_k=8)
+
+
+def _planner_clearance():
+    """No clearance check: the planner settles every proposal against the object models itself
+    (contact.settle), and the cloud-based check cost it planned scenes in the sixteenth session's
+    A/B (docs/planner.md: it takes poses leaning on a mug's inner wall for poses inside the wall)."""
+    from regrasp_tamp.placement.clearance import ClearanceConfig
+
+    return ClearanceConfig(max_depth_m=None)
+
+
 def __getattr__(name: str):
     if name in _EXPORTS:
         return getattr(importlib.import_module(f"{__name__}.{_EXPORTS[name]}"), name)
-    if name == "PLANNER_CEM":  # the planner queries often: refine the 8 best proposals only
-        from regrasp_tamp.placement.cem import CEMConfig
-
-        return CEMConfig(refine_top_k=8)
+    if name == "PLANNER_CEM":
+        return _planner_cem()
     if name == "PLANNER_CLEARANCE":
-        # The planner settles every proposal against the object models itself (contact.settle); the
-        # cloud-based clearance check cost it planned scenes in the sixteenth session's A/B
-        # (docs/planner.md) (it takes poses leaning on a mug's inner wall for poses inside the wall).
-        from regrasp_tamp.placement.clearance import ClearanceConfig
-
-        return ClearanceConfig(max_depth_m=None)
+        return _planner_clearance()
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
@@ -44,9 +53,9 @@ def make_sampler(name: str, models_dir: str | None = None, threads: int | None =
     if name not in SAMPLERS:
         raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
     if name == "learned":
-        sampler = PlacementSampler.load(models_dir or MODELS_DIR, cem=__getattr__("PLANNER_CEM"),
+        sampler = PlacementSampler.load(models_dir or MODELS_DIR, cem=_planner_cem(),
                                         threads=threads or PLANNER_THREADS)
-        return sampler.with_input_turns(PLANNER_INPUT_TURNS).with_clearance(__getattr__("PLANNER_CLEARANCE"))
+        return sampler.with_input_turns(PLANNER_INPUT_TURNS).with_clearance(_planner_clearance())
     return {"random": RandomSampler, "heuristic": HeuristicSampler}[name]()
 
 
