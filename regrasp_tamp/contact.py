@@ -113,76 +113,111 @@ def _pair_hits(points: np.ndarray, normals: np.ndarray, offsets: np.ndarray, u: 
     return t_in, t_out
 
 
-def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None) -> tuple[float, float]:
-    """How far the points can move along the vertical u before entering a polytope (free), and how far
-    they must move back along -u to leave every polytope they are inside (stuck); inf / 0 when none
+def _within_xy_bounds(xy: np.ndarray, xy_min: np.ndarray, xy_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every (point, part) pair with the point inside the part's xy bounds (inclusive): the points
+    sorted by x, each part's x range found by bisection, then its y range tested."""
+    order = np.argsort(xy[:, 0], kind="stable")
+    xs = xy[order, 0]
+    lo, hi = np.searchsorted(xs, xy_min[:, 0], "left"), np.searchsorted(xs, xy_max[:, 0], "right")
+    counts = np.maximum(hi - lo, 0)
+    part = np.repeat(np.arange(len(xy_min)), counts)
+    point = order[np.repeat(lo - (np.cumsum(counts) - counts), counts) + np.arange(counts.sum())]
+    y = xy[point, 1]
+    inside = (y >= xy_min[part, 1]) & (y <= xy_max[part, 1])
+    return point[inside], part[inside]
+
+
+def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None, groups: int = 1,
+           point_group: np.ndarray | None = None, part_group: np.ndarray | None = None
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """Per group (of the points, `point_group`, or of the parts, `part_group`; one group if neither):
+    how far the points can move along the vertical u before entering a polytope (free), and how far
+    they must move back along -u to leave every polytope they are inside (stuck); inf / 0 where none
     applies. A vertical line meets a polytope only within its xy bounds: only those (point, part)
     pairs are cast, all at once."""
+    free, stuck = np.full(groups, np.inf), np.zeros(groups)
     if polys is None:
-        return np.inf, 0.0
-    xy_min, xy_max, xy = polys.xy_min, polys.xy_max, points[:, :2]
-    parts = np.flatnonzero(np.all((xy_max >= xy.min(axis=0)) & (xy_min <= xy.max(axis=0)), axis=1))
-    if not len(parts):
-        return np.inf, 0.0
-    xy_min, xy_max = xy_min[parts], xy_max[parts]
-    near = np.flatnonzero(np.all((xy >= xy_min.min(axis=0)) & (xy <= xy_max.max(axis=0)), axis=1))
-    point, part = np.nonzero(np.all((xy[near, None] >= xy_min[None]) & (xy[near, None] <= xy_max[None]), axis=2))
+        return free, stuck
+    point, part = _within_xy_bounds(points[:, :2], polys.xy_min, polys.xy_max)
     if not len(point):
-        return np.inf, 0.0
-    point, part = near[point], parts[part]
+        return free, stuck
     face_ends = np.append(polys.face_starts[1:], len(polys.normals))
     counts = (face_ends - polys.face_starts)[part]
     pair_starts = np.cumsum(counts) - counts
     face = np.repeat(polys.face_starts[part] - pair_starts, counts) + np.arange(counts.sum())
     t_in, t_out = _pair_hits(points[np.repeat(point, counts)], polys.normals[face], polys.offsets[face], u,
                              pair_starts)
+    group = (point_group[point] if point_group is not None else part_group[part] if part_group is not None
+             else np.zeros(len(point), int))
     hit = t_in <= t_out
     ahead = hit & (t_in >= 0)
     inside = hit & (t_in < 0) & (t_out > 0)
-    free = float(t_in[ahead].min()) if ahead.any() else np.inf
-    stuck = float((-t_in[inside]).max()) if inside.any() else 0.0
+    np.minimum.at(free, group[ahead], t_in[ahead])
+    np.maximum.at(stuck, group[inside], -t_in[inside])
     return free, stuck
+
+
+def _clearances(object_asset: str, X_WOs: np.ndarray, theirs: PolytopeSet | None,
+                table_z: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """`vertical_clearance` of the object at each of the poses X_WOs (K, 4, 4) above `theirs`, in one pass."""
+    mine = _posed([(object_asset, X) for X in X_WOs])
+    S, K = _asset_set(object_asset), len(X_WOs)
+    gap, depth = _moves(mine.vertices, DOWN, theirs, K, point_group=np.repeat(np.arange(K), len(S.vertices)))
+    if theirs is not None:
+        gap_up, depth_up = _moves(theirs.vertices, -DOWN, mine, K,
+                                  part_group=np.repeat(np.arange(K), len(S.face_starts)))
+        gap, depth = np.minimum(gap, gap_up), np.maximum(depth, depth_up)
+    if table_z is not None:
+        above_table = np.min(mine.vertices[:, 2].reshape(K, -1), axis=1) - table_z
+        gap = np.where(above_table >= 0.0, np.minimum(gap, above_table), gap)
+        depth = np.where(above_table >= 0.0, depth, np.maximum(depth, -above_table))
+    return gap, depth
 
 
 def vertical_clearance(object_asset: str, X_WO: np.ndarray, others: list[tuple[str, np.ndarray]],
                        table_z: float | None) -> tuple[float, float]:
     """(gap, depth) of the object at X_WO above everything else: `gap` how far it can drop along -z_W
     before touching (inf: nothing below), `depth` how far it must rise to clear what it is sunk into."""
-    mine, theirs = _posed([(object_asset, X_WO)]), _posed(others)
-    gap, depth = _moves(mine.vertices, DOWN, theirs)
-    if theirs is not None:
-        gap_up, depth_up = _moves(theirs.vertices, -DOWN, mine)
-        gap, depth = min(gap, gap_up), max(depth, depth_up)
-    if table_z is not None:
-        above_table = float(mine.vertices[:, 2].min()) - table_z
-        if above_table >= 0.0:
-            gap = min(gap, above_table)
-        else:
-            depth = max(depth, -above_table)
-    return gap, depth
+    gap, depth = _clearances(object_asset, np.asarray(X_WO, float)[None], _posed(others), table_z)
+    return float(gap[0]), float(depth[0])
+
+
+def settle_all(object_asset: str, X_WOs: list[np.ndarray], others: list[tuple[str, np.ndarray]],
+               table_z: float | None, *, gap_m: float = 0.002, max_shift_m: float = 0.03, iterations: int = 6,
+               max_points: int = 20_000) -> list[np.ndarray | None]:
+    """`settle` of each pose in `X_WOs` against the same `others`, cast together (`max_points`
+    object vertices at a time)."""
+    X = np.array(X_WOs, float).reshape(-1, 4, 4)
+    theirs = _posed(others)
+    chunk = max(1, max_points // len(_asset_set(object_asset).vertices))
+    shift = np.zeros(len(X))
+    out: list[np.ndarray | None] = [None] * len(X)
+    active = np.arange(len(X))
+    for _ in range(iterations):
+        if not len(active):
+            break
+        gap, depth = (np.concatenate(c) for c in zip(*(
+            _clearances(object_asset, X[active[k:k + chunk]], theirs, table_z)
+            for k in range(0, len(active), chunk))))
+        sunk = depth > 0.0  # sunk in: rise out, then look again (rising may meet an overhang)
+        moving = sunk | np.isfinite(gap)  # else nothing below it
+        step = np.where(sunk, depth + gap_m, -(gap - gap_m))
+        active, step, sunk = active[moving], step[moving], sunk[moving]
+        X[active, 2, 3] += step
+        shift[active] += step
+        near = np.abs(shift[active]) <= max_shift_m
+        for k in active[near & ~sunk]:
+            out[k] = X[k].copy()
+        active = active[near & sunk]
+    return out
 
 
 def settle(object_asset: str, X_WO: np.ndarray, others: list[tuple[str, np.ndarray]], table_z: float | None,
            *, gap_m: float = 0.002, max_shift_m: float = 0.03, iterations: int = 6) -> np.ndarray | None:
     """X_WO shifted along z_W so the object rests `gap_m` above its first contact below, or None when
     that takes more than `max_shift_m` (the proposal was not near a resting pose there)."""
-    X = np.array(X_WO, float)
-    shift = 0.0
-    for _ in range(iterations):
-        gap, depth = vertical_clearance(object_asset, X, others, table_z)
-        if depth > 0.0:  # sunk in: rise out, then look again (rising may meet an overhang)
-            step = depth + gap_m
-        elif np.isfinite(gap):
-            step = -(gap - gap_m)
-        else:
-            return None  # nothing below it
-        X[2, 3] += step
-        shift += step
-        if abs(shift) > max_shift_m:
-            return None
-        if depth == 0.0:
-            return X
-    return None
+    return settle_all(object_asset, [X_WO], others, table_z, gap_m=gap_m, max_shift_m=max_shift_m,
+                      iterations=iterations)[0]
 
 
-__all__ = ["Polytope", "asset_polytopes", "ray_hits", "settle", "vertical_clearance"]
+__all__ = ["Polytope", "asset_polytopes", "ray_hits", "settle", "settle_all", "vertical_clearance"]

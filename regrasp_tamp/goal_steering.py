@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.contact import settle
+from regrasp_tamp.contact import settle_all
 from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.scene import Grasp
 from regrasp_tamp.turnover import approach_down, yaw_turns
@@ -39,7 +39,7 @@ def seed_poses(asset_name: str, orientations_W: list[np.ndarray], support_cloud_
     lo, hi = support_cloud_W[:, :2].min(axis=0), support_cloud_W[:, :2].max(axis=0)
     top = float(support_cloud_W[:, 2].max())
     spots = (np.arange(grid) + 0.5) / grid
-    out = []
+    drops = []
     for R_WO in orientations_W:
         X_R = np.eye(4)
         X_R[:3, :3] = R_WO
@@ -52,10 +52,10 @@ def seed_poses(asset_name: str, orientations_W: list[np.ndarray], support_cloud_
                     X = X_turned.copy()
                     X[:2, 3] = lo + (hi - lo) * [fx, fy] - p_cm[:2]
                     X[2, 3] = drop_z
-                    X = settle(asset_name, X, others, table_z, max_shift_m=top + 0.06 - table_z)
-                    if X is not None and (vertices_O @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005:
-                        out.append(X)
-    return out
+                    drops.append(X)
+    settled = settle_all(asset_name, drops, others, table_z, max_shift_m=top + 0.06 - table_z)
+    return [X for X in settled
+            if X is not None and (vertices_O @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005]
 
 
 class GoalSteering:

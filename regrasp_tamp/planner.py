@@ -26,7 +26,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.certification import PhysicsCertification
 from regrasp_tamp.collision import CollisionWorld, HeldObject
-from regrasp_tamp.contact import settle
+from regrasp_tamp.contact import settle_all
 from regrasp_tamp.goal_steering import GoalSteering
 from regrasp_tamp.graph_search import best_first
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on_each, grasps_match
@@ -295,10 +295,9 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                 X0 = placement.X_WO
                 others = [(self.assets[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
-                for X in yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1):
-                    X = settle(asset, X, others, table_z)
-                    if X is not None:
-                        out.append(Placement(mover, placement.support, X, placement.score))
+                turns = yaw_turns(X0, get_asset(asset).p_OScm, self.config.table_yaws if on_table else 1)
+                out += [Placement(mover, placement.support, X, placement.score)
+                        for X in settle_all(asset, turns, others, table_z) if X is not None]
         grasps = self.constraining_grasps(node, mover)
         if not grasps or not out:
             return out

@@ -90,3 +90,23 @@ def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
                 if np.any(hit & (t_in < 0) & (t_out > 0)):
                     stuck = max(stuck, (-t_in[hit & (t_in < 0) & (t_out > 0)]).max())
         assert gap == pytest.approx(free, abs=1e-9) and depth == pytest.approx(stuck, abs=1e-9), k
+
+
+def test_settling_many_poses_in_one_pass_gives_each_ones_own_settle():
+    """`settle_all` casts the poses together (in chunks); each result is `settle` of that pose alone,
+    bit for bit, the poses it cannot settle (None) included."""
+    from regrasp_tamp.contact import settle_all
+
+    spoon, bowl = _first("spoon"), _first("bowl")
+    others = [(bowl, _at(0.0))]
+    rng = np.random.default_rng(5)
+    poses = []
+    for _ in range(40):
+        X = _at(rng.uniform(0.0, 0.15), x=0.4 + rng.uniform(-0.08, 0.08))
+        X[:3, :3] = trimesh.transformations.euler_matrix(*rng.uniform(-np.pi, np.pi, 3))[:3, :3]
+        poses.append(X)
+    together = settle_all(spoon, poses, others, 0.0, max_shift_m=0.1, max_points=1000)  # several chunks
+    alone = [settle(spoon, X, others, 0.0, max_shift_m=0.1) for X in poses]
+    assert sum(X is None for X in alone) not in (0, len(poses))  # both outcomes are tested
+    for a, b in zip(together, alone):
+        assert (a is None and b is None) or np.array_equal(a, b)
