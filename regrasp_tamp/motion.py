@@ -29,6 +29,7 @@ from __future__ import annotations
 import enum
 import functools
 import time
+import zlib
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -48,7 +49,15 @@ from regrasp_tamp.robot import JOINT_VELOCITY_LIMIT_RAD_S, ur5_model
 
 ou.setLogLevel(ou.LOG_WARN)
 OMPL_SEED = 2021
-ou.RNG.setSeed(OMPL_SEED)  # OMPL's samplers draw their seeds from this one: runs repeat (up to timing)
+
+
+def _seed_ompl(q_start: np.ndarray, q_goal: np.ndarray, resolution_rad: float) -> None:
+    """Seed OMPL's generator (its samplers draw their seeds from it) from the query itself, so that
+    the same query plans the same path whatever was planned before in the process."""
+    key = np.concatenate([q_start, q_goal, [resolution_rad]]).round(9).tobytes()
+    ou.setLogLevel(ou.LOG_NONE)  # OMPL warns that a reseed after the first draw is not its own determinism
+    ou.RNG.setSeed(zlib.crc32(key, OMPL_SEED) or OMPL_SEED)
+    ou.setLogLevel(ou.LOG_WARN)
 
 
 class MotionFailure(enum.Enum):
@@ -233,6 +242,7 @@ def _ompl_path(world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray, c
     for i in range(6):
         start[i], goal[i] = float(q_start[i]), float(q_goal[i])
     setup.setStartAndGoalStates(start, goal)
+    _seed_ompl(q_start, q_goal, resolution_rad)
     setup.setPlanner(og.RRTConnect(info))
     setup.solve(config.planning_time_s)
     if not setup.haveExactSolutionPath():

@@ -133,14 +133,23 @@ def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
 
 
 def test_plan_is_reproducible_under_a_seed(teaser_plan):
+    """The same plan, arm motions included, whatever the process planned before (OMPL is seeded
+    per motion query): another motion is planned in between."""
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.motion import plan_motion
+
     scene, plan = teaser_plan
+    q_far = plan.steps[0].trajectory.q[-1]
+    between = plan_motion(CollisionWorld(scene), plan.steps[-1].trajectory.q[-1], q_far)
+    assert between.failure is None and len(between.waypoints) >= 2, between.message
     again = solve_regrasp(scene, time_limit=120.0, seed=0)
     assert [(s.kind, s.object_name, s.support) for s in again.steps] == \
         [(s.kind, s.object_name, s.support) for s in plan.steps]
     for a, b in zip(again.steps, plan.steps):
         np.testing.assert_allclose(a.X_WO, b.X_WO, atol=1e-9)
         np.testing.assert_allclose(a.grasp.p_Op, b.grasp.p_Op, atol=1e-9)
-        np.testing.assert_allclose(a.trajectory.q[-1], b.trajectory.q[-1], atol=1e-6)
+        for field in ("times", "q", "opening"):
+            assert np.array_equal(getattr(a.trajectory, field), getattr(b.trajectory, field)), (a.describe(), field)
 
 
 def test_planner_settings_from_the_command_line(tmp_path, capsys):
