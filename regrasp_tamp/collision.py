@@ -23,6 +23,8 @@ more than `step_m` between samples (a bound from `sweep_radii`, see there).
 from __future__ import annotations
 
 import functools
+import json
+import os
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -37,9 +39,9 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.planning import BodyShapeDescription, SceneGraphCollisionChecker
 from scipy.spatial import ConvexHull
 
-from regrasp_tamp.assets.library import asset_sdf, get_asset
+from regrasp_tamp.assets.library import LIBRARY_VERSION, asset_sdf, get_asset
 from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
-from regrasp_tamp.paths import SDF_DIR
+from regrasp_tamp.paths import SDF_DIR, cache_dir
 from regrasp_tamp.robot import ARM_JOINTS, ur5_dh_forward_kinematics
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.station import GRIPPER_JOINTS, Station, StationConfig, build_station
@@ -50,6 +52,7 @@ PROBE_PARKED_P_WO = np.array([0.0, 0.0, -20.0])  # the probe's objects absent fr
 PARKED_P_WO = np.array([0.0, 0.0, -10.0])  # where a held (or hidden) object's own body waits
 HELD_GROUP = "held_object"
 HELD_MAX_HULLS = 4
+HULL_CUTS_VERSION = 1  # of `_hull_cuts`' cached answers: raise it when the cuts are chosen differently
 DEFAULT_STEP_M = 0.001
 
 
@@ -97,14 +100,30 @@ def held_object_hulls(asset_name: str, max_hulls: int = HELD_MAX_HULLS) -> tuple
     """At most `max_hulls` convex hulls (in O) covering the asset's convex parts.
 
     The parts are ordered along the asset's longest extent and cut into contiguous groups; the cuts
-    minimise the total hull volume (dynamic programming over the ordered parts).
+    minimise the total hull volume (`_hull_cuts`, cached on disk with the asset's model).
     """
     parts = [p.mesh for p in get_asset(asset_name).parts]
     if len(parts) <= max_hulls:
         return tuple(trimesh.convex.convex_hull(p.vertices) for p in parts)
+    order = _along_longest_extent(parts)
+    return tuple(trimesh.convex.convex_hull(np.concatenate([parts[k].vertices for k in order[i:j]]))
+                 for i, j in _hull_cuts(asset_name, max_hulls))
+
+
+def _along_longest_extent(parts: list[trimesh.Trimesh]) -> np.ndarray:
     vertices = np.concatenate([p.vertices for p in parts])
     axis = int(np.argmax(vertices.max(0) - vertices.min(0)))
-    order = np.argsort([p.vertices[:, axis].mean() for p in parts])
+    return np.argsort([p.vertices[:, axis].mean() for p in parts])
+
+
+def _hull_cuts(asset_name: str, max_hulls: int) -> list[tuple[int, int]]:
+    """The groups (i, j) of the ordered parts order[i:j] whose hulls have the least total volume
+    (dynamic programming over every contiguous group's hull; 0.1-0.6 s, so kept in the cache)."""
+    path = cache_dir() / LIBRARY_VERSION / asset_name / f"held_hulls_v{HULL_CUTS_VERSION}_{max_hulls}.json"
+    if path.exists():
+        return [tuple(group) for group in json.loads(path.read_text())]
+    parts = [p.mesh for p in get_asset(asset_name).parts]
+    order = _along_longest_extent(parts)
     n = len(parts)
     points = [np.concatenate([parts[k].vertices for k in order[i:]]) for i in range(n)]
     sizes = np.cumsum([0] + [len(parts[k].vertices) for k in order])
@@ -120,9 +139,14 @@ def held_object_hulls(asset_name: str, max_hulls: int = HELD_MAX_HULLS) -> tuple
                     cost[k, j], cut[k, j] = c, i
     groups, j = [], n
     for k in range(max_hulls, 0, -1):
-        groups.append(trimesh.convex.convex_hull(points[cut[k, j]][:sizes[j] - sizes[cut[k, j]]]))
-        j = cut[k, j]
-    return tuple(reversed(groups))
+        groups.append((int(cut[k, j]), j))
+        j = int(cut[k, j])
+    groups.reverse()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".tmp{os.getpid()}")
+    tmp.write_text(json.dumps(groups))
+    tmp.replace(path)
+    return groups
 
 
 def _convex_shape(mesh: trimesh.Trimesh, label: str) -> Convex:
