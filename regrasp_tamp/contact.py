@@ -127,14 +127,14 @@ def _within_xy_bounds(xy: np.ndarray, xy_min: np.ndarray, xy_max: np.ndarray) ->
     return point[inside], part[inside]
 
 
-def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None, groups: int = 1,
+def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None, groups: int,
            point_group: np.ndarray | None = None, part_group: np.ndarray | None = None
            ) -> tuple[np.ndarray, np.ndarray]:
-    """Per group (of the points, `point_group`, or of the parts, `part_group`; one group if neither):
-    how far the points can move along the vertical u before entering a polytope (free), and how far
-    they must move back along -u to leave every polytope they are inside (stuck); inf / 0 where none
-    applies. A vertical line meets a polytope only within its xy bounds: only those (point, part)
-    pairs are cast, all at once."""
+    """Per group (of the points, `point_group`, or else of the parts, `part_group`): how far the
+    points can move along the vertical u before entering a polytope (free), and how far they must
+    move back along -u to leave every polytope they are inside (stuck); inf / 0 where none applies.
+    A vertical line meets a polytope only within its xy bounds: only those (point, part) pairs are
+    cast, all at once."""
     free, stuck = np.full(groups, np.inf), np.zeros(groups)
     if polys is None:
         return free, stuck
@@ -147,8 +147,7 @@ def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None, groups:
     face = np.repeat(polys.face_starts[part] - pair_starts, counts) + np.arange(counts.sum())
     t_in, t_out = _pair_hits(points[np.repeat(point, counts)], polys.normals[face], polys.offsets[face], u,
                              pair_starts)
-    group = (point_group[point] if point_group is not None else part_group[part] if part_group is not None
-             else np.zeros(len(point), int))
+    group = point_group[point] if point_group is not None else part_group[part]
     hit = t_in <= t_out
     ahead = hit & (t_in >= 0)
     inside = hit & (t_in < 0) & (t_out > 0)
