@@ -39,6 +39,8 @@ from regrasp_tamp.stability_worker import start_worker
 from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
+SCREEN_CHUNK = 8  # grasps screened together at a placement (`usable_picks`): most calls stop within a few
+
 
 @dataclass(frozen=True)
 class PlannerConfig:
@@ -377,19 +379,25 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
 
     def usable_picks(self, node: Node, mover: str, X_WO: np.ndarray) -> Iterator[GraspOperation]:
         """The valid picks at this node whose grasp passes the placing screen at X_WO too, in order
-        (the table test first: it rejects most, at a fraction of the screen's cost)."""
-        for k, grasp in enumerate(self.pick_grasps(node, mover)):
+        (the table test first, for all of them at once: it rejects most, at a fraction of the
+        screen's cost; then the screens, `SCREEN_CHUNK` grasps per batch)."""
+        grasps = self.pick_grasps(node, mover)
+        if not grasps:
+            return
+        with self.timer.time("edges"):
+            X_OGs = np.array([self.X_OG(g) for g in grasps])
+            clear = np.flatnonzero(~self.checker.grippers_in_table(X_WO @ X_OGs))
+        for start in range(0, len(clear), SCREEN_CHUNK):
             if time.perf_counter() > self.deadline:
                 return
+            ks = clear[start:start + SCREEN_CHUNK]
             with self.timer.time("edges"):
-                if self.checker.gripper_in_table(X_WO @ self.X_OG(grasp)):
-                    continue
                 self.set_world(node)
-                if self.checker.screen_place(mover, grasp, X_WO) is not None:
-                    continue
-            pick = self.pick(node, mover, k)
-            if pick is not None:
-                yield pick
+                fails = self.checker.screen_grasps(mover, [grasps[k] for k in ks], [X_WO] * len(ks), placing=True)
+            for k, fail in zip(ks, fails):
+                pick = self.pick(node, mover, int(k)) if fail is None else None
+                if pick is not None:
+                    yield pick
 
     def make_edge(self, node: Node, mover: str, placement: Placement):
         """A valid (pick, place) pair moving `mover` to `placement`, or None. Picks are checked in
