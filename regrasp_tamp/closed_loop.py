@@ -1,15 +1,19 @@
-"""Closed-loop execution: when a placement drifts in physics, re-aim the next pick or re-plan.
+"""Closed-loop execution: when a step drifts in physics, re-aim the next pick or place, or re-plan.
 
     run = execute_closed_loop(plan, scene, sampler=sampler)
 
 The plan is executed (`execution.execute`) until a placement goes off plan by more than
 `REAIM_TOL` (2 mm / 2 deg: a pick whose fingers close off centre pushes a light object over, most
-of all one resting on a rim). The simulation's state there (every object's pose and the arm's
-joint angles, the hand empty and open) becomes a new scene. Then, in this order:
+of all one resting on a rim), or a pick leaves its object in the hand more than `REGRIP_TOL`
+(5 mm / 5 deg) off the planned grasp (the object turns as the fingers close on it), or a step
+pushes another object. The simulation's state there (every resting object's pose, the held
+object's grasp after a pick, the arm's joint angles) becomes a new scene. Then, in this order:
 
-1. *Re-aim* (`reaimed`): the next pick, with its planned grasp, at where its object really is
-   (a new grasping operation and motion); its lift goes on, object in hand, to the planned lift,
-   so the plan's later steps run unchanged (the object held as they assume).
+1. *Re-aim*: after a place, the next pick (`reaimed`), with its planned grasp, at where its object
+   really is (a new grasping operation and motion); its lift goes on, object in hand, to the
+   planned lift. After a pick, the next place (`reaimed_place`), at its planned placement, with
+   the grasp the object is really held with (a new placement operation and transfer). Either way
+   the plan's later steps run unchanged (the objects where and as they assume).
 2. If that fails and the drift is beyond the target grasp's own tolerance (5 mm / 5 deg, or a
    support was pushed): *re-plan* from the state (the planner perceives it through the scene's
    cameras), with the same target and target grasp; at most `max_replans` times.
@@ -36,6 +40,7 @@ from regrasp_tamp.scene import Scene, SceneError, SceneObject
 from regrasp_tamp.streams import StageTimer
 
 REAIM_TOL = (0.002, 2.0)  # m, deg: a placement this far off plan gets its next pick re-aimed
+REGRIP_TOL = (0.005, 5.0)  # m, deg: an object held this far off its planned grasp gets its next place re-aimed
 PLACE_DWELL_S = 1.0  # the arm waits this long after each place, so a drifted state is measured at rest
 MAX_SEGMENTS = 12  # a bound on stops; each re-aim is one pick further along, so plans never reach it
 
@@ -68,9 +73,12 @@ class ClosedLoopExecution:
 
 
 def scene_at_state(scene: Scene, run: Execution, index: int) -> Scene:
-    """`scene` with every object where `run` left it (all resting: the hand is empty after a place)
-    and the robot starting at the arm configuration it ended in."""
-    objects = tuple(SceneObject(o.name, o.asset, X_WO=run.final_X_WO[o.name]) for o in scene.objects)
+    """`scene` with every object where `run` left it (resting, or, after a pick, the picked object
+    in the hand with the grasp it is really held with) and the robot starting at the arm
+    configuration it ended in."""
+    held = run.steps[-1].object_name if run.final_held is not None else None
+    objects = tuple(SceneObject(o.name, o.asset, grasp=run.final_held) if o.name == held
+                    else SceneObject(o.name, o.asset, X_WO=run.final_X_WO[o.name]) for o in scene.objects)
     return dataclasses.replace(scene, objects=objects, q0=tuple(float(q) for q in run.final_q),
                                source=f"{scene.source} (state after segment {index})")
 
@@ -96,11 +104,35 @@ def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 
     return None if step is None else (step, *later)
 
 
+def reaimed_place(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0) -> tuple[Step, ...] | None:
+    """`steps` (the rest of a plan, a place first) with that place re-aimed for the grasp its
+    object is really held with in `scene`: the same placement X_WO (so the later steps find the
+    object where they assume), a new placement operation and transfer from `scene.q0`. None if
+    the placement is not valid with that grasp or the transfer fails."""
+    place, later = steps[0], steps[1:]
+    held = scene.held_object
+    world = CollisionWorld(scene)
+    checker = OperationChecker(world)
+    poses = {o.name: o.X_WO for o in scene.objects if not o.in_gripper}
+    world.set_arrangement(poses)
+    op = checker.check_place(held.name, held.grasp, place.X_WO, q_ref=still_configuration(place))
+    if not op.success:
+        return None
+    motion = MotionSteps(world, checker, StageTimer(), motion_time_limit_s)
+    step = motion.place_step(np.asarray(scene.q0, float), op, held.grasp, poses, place.support)
+    return None if step is None else (step, *later)
+
+
 def _beyond(record: StepRecord, config: ExecutionConfig) -> bool:
-    """Whether a placement went off plan by more than the final grasp's tolerance, or pushed
-    another object by more than the disturbance tolerance."""
+    """Whether a step went off plan by more than the final grasp's tolerance (a placement's pose,
+    a picked object's pose in the hand), or pushed another object by more than the disturbance
+    tolerance."""
     pushed = any(d_m > config.disturbance_tol_m or d_deg > config.disturbance_tol_deg for _, d_m, d_deg in record.moved)
-    return pushed or record.position_error_m > config.grasp_tol_m or record.rotation_error_deg > config.grasp_tol_deg
+    if record.kind == "pick":
+        off_m, off_deg = record.grasp_off_m, record.grasp_off_deg
+    else:
+        off_m, off_deg = record.position_error_m, record.rotation_error_deg
+    return pushed or off_m > config.grasp_tol_m or off_deg > config.grasp_tol_deg
 
 
 def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: int = 2, reaim: bool = True,
@@ -114,6 +146,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
     stop_m, stop_deg = REAIM_TOL if reaim else (config.grasp_tol_m, config.grasp_tol_deg)
     watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, stop_m),
                                    placement_tol_deg=min(config.placement_tol_deg, stop_deg),
+                                   grasp_drift_tol_m=min(config.grasp_drift_tol_m, REGRIP_TOL[0]),
+                                   grasp_drift_tol_deg=min(config.grasp_drift_tol_deg, REGRIP_TOL[1]),
                                    place_dwell_s=max(config.place_dwell_s, PLACE_DWELL_S))
     segments: list[tuple[Plan, Execution]] = []
     origins, origin = [], "planned"
@@ -131,7 +165,7 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
         rest = plan.steps[len(run.steps):]
         try:
             scene = scene_at_state(scene, run, len(segments))
-            steps = reaimed(rest, scene) if reaim and rest[0].kind == "pick" else None
+            steps = None if not reaim else (reaimed if rest[0].kind == "pick" else reaimed_place)(rest, scene)
         except (SceneError, ValueError) as err:
             return outcome(False, f"after '{run.reason}', the state could not be re-planned from: {err}")
         if steps is not None:
@@ -149,4 +183,5 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
         origin = "re-planned"
 
 
-__all__ = ["REAIM_TOL", "ClosedLoopExecution", "execute_closed_loop", "reaimed", "scene_at_state"]
+__all__ = ["REAIM_TOL", "REGRIP_TOL", "ClosedLoopExecution", "execute_closed_loop", "reaimed", "reaimed_place",
+           "scene_at_state"]

@@ -68,13 +68,15 @@ class ExecutionConfig:
     hold_tol_deg: float = 15.0
     placement_tol_m: float = 0.02  # placed pose against the plan's X_WO
     placement_tol_deg: float = 10.0
+    grasp_drift_tol_m: float = 0.02  # after a pick: the object's pose in G against the planned grasp's
+    grasp_drift_tol_deg: float = 10.0
     disturbance_tol_m: float = 0.02  # any other object moving more than this during a step
     disturbance_tol_deg: float = 10.0
     grasp_tol_m: float = 0.005  # final grasp: contact points against the target grasp's
     grasp_tol_deg: float = 5.0  # final grasp: approach direction against the target's
     pose_noise_m: float = 0.0  # with a seed: uniform xy noise on the resting objects' start poses
     stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
-    stop_on_drift: bool = False  # stop after a placement that went off plan (for re-planning, see closed_loop)
+    stop_on_drift: bool = False  # stop after a step that went off plan (for re-planning, see closed_loop)
 
 
 @dataclass(frozen=True)
@@ -86,6 +88,8 @@ class StepRecord:
     it with the plan's `X_WO_planned`. `slip_m`/`slip_deg`: the largest change of the object's
     pose in G while it should be held (pick: during the lift; place: transfer and descent).
     `rise_m`/`hand_rise_m` (picks): how far the object and G rose during the lift.
+    `grasp_off_m`/`grasp_off_deg` (picks): the object's pose in G at the end of the step against
+    the planned grasp's.
     `moved`: every other object's (name, translation m, rotation deg) over the step."""
 
     index: int
@@ -107,6 +111,8 @@ class StepRecord:
     moved: tuple[tuple[str, float, float], ...]
     success: bool
     reason: str = ""
+    grasp_off_m: float = 0.0
+    grasp_off_deg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -125,9 +131,10 @@ class Execution:
     sim_time_s: float
     wall_time_s: float
     config: ExecutionConfig = field(repr=False)
-    drifted: bool = False  # stopped (`stop_on_drift`) after a placement that went off plan
+    drifted: bool = False  # stopped (`stop_on_drift`) after a step that went off plan
     final_X_WO: dict = field(default_factory=dict, repr=False)  # every object's pose when the run ended
     final_q: np.ndarray | None = field(default=None, repr=False)  # the arm's joint angles then
+    final_held: Grasp | None = None  # stopped after a pick: the grasp its object is held with then
 
     def to_dict(self) -> dict:
         steps = [{"index": r.index, "kind": r.kind, "object": r.object_name, "support": r.support,
@@ -407,12 +414,13 @@ def _run_step(i: int, step: Step, t0: float, duration: float, simulator: Simulat
     X_WO = X_WO_grasped if X_WO_grasped is not None else probe.X_WO(name)
     err_m, err_deg = pose_error(step.X_WO, X_WO)
     held = slip_m <= config.hold_tol_m and slip_deg <= config.hold_tol_deg
-    rise_m = hand_rise_m = 0.0
+    rise_m = hand_rise_m = grasp_off_m = grasp_off_deg = 0.0
     reason = ""
+    X_GO_planned = np.linalg.inv(X_OG_from_grasp(step.grasp))
     if X_GO_ref is not None:
         rise_m = float(probe.X_WO(name)[2, 3] - X_WO_ref[2, 3]) if step.kind == "pick" else 0.0
         hand_rise_m = float(probe.X_WG()[2, 3] - X_WG_ref[2, 3]) if step.kind == "pick" else 0.0
-        off_m, off_deg = pose_error(np.linalg.inv(X_OG_from_grasp(step.grasp)), X_GO_ref)
+        off_m, off_deg = pose_error(X_GO_planned, X_GO_ref)
         slip = f"it moved {slip_m * 100:.1f} cm / {slip_deg:.0f} deg relative to the hand"
         if step.kind == "place" and (off_m > config.hold_tol_m or off_deg > config.hold_tol_deg):
             held = False
@@ -425,6 +433,11 @@ def _run_step(i: int, step: Step, t0: float, duration: float, simulator: Simulat
                       f"the hand {round(hand_rise_m * 100, 1) + 0.0} cm")
         elif not held:
             reason = f"{name} slipped in the hand during {what}: {slip}"
+        if step.kind == "pick":
+            grasp_off_m, grasp_off_deg = pose_error(X_GO_planned, probe.X_GO(name))
+            if not reason and (grasp_off_m > config.grasp_drift_tol_m or grasp_off_deg > config.grasp_drift_tol_deg):
+                reason = (f"{name} is held {grasp_off_m * 100:.1f} cm / {grasp_off_deg:.0f} deg off the planned grasp "
+                          f"after {what}")
     if not reason and step.kind == "place" and (err_m > config.placement_tol_m or err_deg > config.placement_tol_deg):
         where = f" on {step.support}" if step.support else ""
         reason = f"placement of {name}{where} off by {err_m * 100:.1f} cm / {err_deg:.0f} deg in {what}"
@@ -434,7 +447,7 @@ def _run_step(i: int, step: Step, t0: float, duration: float, simulator: Simulat
             reason = f"{other} moved {d_m * 100:.1f} cm / {d_deg:.0f} deg during {what}"
     return StepRecord(i, step.kind, name, step.support, t0, simulator.get_context().get_time(), step.X_WO.copy(),
                       X_WO, err_m, err_deg, held, slip_m, slip_deg, rise_m, hand_rise_m, probe.opening(), moved,
-                      not reason, reason)
+                      not reason, reason, grasp_off_m, grasp_off_deg)
 
 
 def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: int = 0,
@@ -446,11 +459,11 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
     start = time.perf_counter()
 
     def result(success: bool, reason: str, steps=(), grasp=None, errors=(np.inf, np.inf), sim_time=0.0,
-               drifted: bool = False):
+               drifted: bool = False, held: Grasp | None = None):
         final = {} if probe is None else {o.name: probe.X_WO(o.name) for o in scene.objects}
         q = None if probe is None else probe.q_arm()
         return Execution(success, reason, tuple(steps), grasp, errors[0], errors[1], sim_time,
-                         time.perf_counter() - start, config, drifted, final, q)
+                         time.perf_counter() - start, config, drifted, final, q, held)
 
     probe = None
 
@@ -476,8 +489,9 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
                               records, sim_time=context.get_time())
             if not records[-1].in_hand and config.stop_on_loss:
                 return result(False, records[-1].reason, records, sim_time=context.get_time())
-            if config.stop_on_drift and step.kind == "place" and not records[-1].success and i < len(plan.steps):
-                return result(False, records[-1].reason, records, sim_time=context.get_time(), drifted=True)
+            if config.stop_on_drift and not records[-1].success and i < len(plan.steps):
+                held = grasp_from_X_OG(probe.X_OC(step.object_name), probe.opening()) if step.kind == "pick" else None
+                return result(False, records[-1].reason, records, sim_time=context.get_time(), drifted=True, held=held)
         off_plan = [r for r in records if not r.success]
         first = f" (first off-plan step: {off_plan[0].reason})" if off_plan else ""
         target = scene.target_object

@@ -16,7 +16,7 @@ import numpy as np
 from regrasp_tamp.collision import CollisionWorld, HeldObject
 from regrasp_tamp.motion import MotionConfig, plan_motion, time_parameterize
 from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation
-from regrasp_tamp.plan import Node, Step, Trajectory
+from regrasp_tamp.plan import Step, Trajectory
 from regrasp_tamp.scene import Grasp
 
 FINGER_TIME_S = 0.6
@@ -85,11 +85,12 @@ class MotionSteps:
             parts.append(rejoin)
         return Step("pick", op.object_name, op.grasp, op.X_WO, Trajectory.concatenate(parts))
 
-    def place_step(self, q_from: np.ndarray, op: PlaceOperation, grasp: Grasp, parent: Node,
+    def place_step(self, q_from: np.ndarray, op: PlaceOperation, grasp: Grasp, poses: dict[str, np.ndarray],
                    support: str) -> Step | None:
+        """`poses`: the resting objects' (any pose of the held object among them is ignored)."""
         world = self.world
         with world.scoped():
-            world.set_arrangement({n: X for n, X in parent.poses.items() if n != op.object_name})
+            world.set_arrangement({n: X for n, X in poses.items() if n != op.object_name})
             world.set_held(HeldObject(op.object_name, grasp))
             with world.padded(self.config.carry_clearance_m):
                 transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())

@@ -448,7 +448,7 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                 steps.append(step)
                 q = edge.pick.q_lift
             grasp = edge.pick.grasp if edge.pick is not None else parent.held_grasp
-            step = self.motion.place_step(q, edge.place, grasp, parent, edge.placement.support.split("@")[0])
+            step = self.motion.place_step(q, edge.place, grasp, parent.poses, edge.placement.support.split("@")[0])
             if step is None:
                 self.dead.add(child.id)
                 return None

@@ -222,3 +222,62 @@ def test_a_reaimed_pick_starts_where_the_arm_is_grasps_the_real_pose_and_rejoins
     far = dataclasses.replace(state, objects=tuple(dataclasses.replace(o, X_WO=X_far) if o.name == planned.object_name
                                                    else o for o in state.objects))
     assert reaimed(rest, far) is None
+
+
+
+def test_a_place_reaimed_for_the_grasp_really_held_puts_the_object_where_planned(teaser):
+    from regrasp_tamp.closed_loop import reaimed_place
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.execution import still_configuration
+    from regrasp_tamp.grasping import X_OG_from_grasp, grasp_from_X_OG
+
+    scene, plan = teaser
+    place, pick = plan.steps[:2]
+    assert place.kind == "place" and pick.kind == "pick" and pick.object_name == place.object_name
+    name = pick.object_name
+    # The spoon held turned 5 deg about the finger axis x_G and 2 mm along y_G off the grasp it was picked with.
+    c, s = np.cos(np.radians(5.0)), np.sin(np.radians(5.0))
+    X_OG = X_OG_from_grasp(pick.grasp) @ np.array([[1, 0, 0, 0], [0, c, -s, 0.002], [0, s, c, 0], [0, 0, 0, 1]])
+    held = grasp_from_X_OG(X_OG, pick.grasp.width)
+    state = dataclasses.replace(scene, q0=tuple(pick.trajectory.q[-1]), objects=tuple(
+        SceneObject(o.name, o.asset, grasp=held) if o.name == name else
+        SceneObject(o.name, o.asset, X_WO=o.X_WO) for o in scene.objects))
+    steps = reaimed_place((place, pick), state)
+    assert steps is not None and steps[1] is pick
+    back = steps[0]
+    assert back.kind == "place" and back.grasp is held and back.support == place.support
+    np.testing.assert_allclose(back.X_WO, place.X_WO)
+    np.testing.assert_allclose(back.trajectory.q[0], state.q0)
+    # The hand lets go where the planned placement needs it with the grasp really held: G at X_WO X_OG.
+    X_WG = CollisionWorld(state).X_WG(still_configuration(back))
+    np.testing.assert_allclose(X_WG[:3, 3], (place.X_WO @ X_OG)[:3, 3], atol=1e-3)
+    # A placement out of the arm's reach (2 m along x_W): no re-aimed place.
+    X_far = place.X_WO.copy()
+    X_far[0, 3] += 2.0
+    assert reaimed_place((dataclasses.replace(place, X_WO=X_far), pick), state) is None
+
+
+def test_a_pick_that_leaves_its_object_off_the_planned_grasp_stops_the_run_with_the_grasp_held(box_pick):
+    from regrasp_tamp.closed_loop import scene_at_state
+
+    scene, plan = box_pick
+    pick = plan.steps[0]
+    # Then the spoon put back: the pick's motion run backwards, the fingers opening where they closed.
+    traj = pick.trajectory
+    back = dataclasses.replace(pick, kind="place", support="box", trajectory=Trajectory(
+        traj.times[-1] - traj.times[::-1], traj.q[::-1], traj.opening[::-1]))
+    two = dataclasses.replace(plan, steps=(pick, back))
+    # No tolerance for how the picked spoon sits in the hand: the run stops after the pick.
+    run = execute(two, scene, config=ExecutionConfig(stop_on_drift=True, grasp_drift_tol_m=0.0))
+    assert run.drifted and len(run.steps) == 1 and run.final_held is not None, run.reason
+    record = run.steps[0]
+    assert record.in_hand and not record.success and record.reason.startswith("spoon is held"), record.reason
+    assert 0.0 < record.grasp_off_m < 0.005 and record.grasp_off_deg < 5.0
+    assert run.final_held.width == pytest.approx(record.opening_m, abs=1e-9)  # the fingers' opening then
+    state = scene_at_state(scene, run, 1)
+    assert state.held_object.name == "spoon" and state.held_object.grasp is run.final_held
+    assert state.held_object.X_WO is None and np.allclose(state.q0, run.final_q)
+    np.testing.assert_allclose(state.object("box").X_WO, run.final_X_WO["box"])
+    # With its tolerance the pick is on plan, and the run goes on to put the spoon back.
+    whole = execute(two, scene, config=ExecutionConfig(stop_on_drift=True))
+    assert not whole.drifted and len(whole.steps) == 2 and whole.final_held is None
