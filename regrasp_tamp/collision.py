@@ -324,9 +324,15 @@ class CollisionWorld:
     @contextmanager
     def padded(self, padding_m: float) -> Iterator[CollisionWorld]:
         """Inside the block, the gripper's palm and a held object (its shapes ride on the palm's
-        body) count as colliding within `padding_m` of the environment."""
+        body) count as colliding within `padding_m` of the environment and of the arm's links they
+        are checked against (a held object that sits a little off its grasp would otherwise brush
+        the forearm as the wrist folds)."""
         saved = np.array(self.checker.GetPaddingMatrix())  # a copy: the getter returns a view
-        self.checker.SetPaddingOneRobotBodyAllEnvironmentPairs(self.gripper_base.index(), padding_m)
+        palm = self.gripper_base.index()
+        self.checker.SetPaddingOneRobotBodyAllEnvironmentPairs(palm, padding_m)
+        for body in self.plant.GetBodyIndices(self.arm):
+            if body != palm and not self.checker.IsCollisionFilteredBetween(palm, body):
+                self.checker.SetPaddingBetween(palm, body, padding_m)
         try:
             yield self
         finally:
