@@ -148,8 +148,8 @@ def cmd_demo(args) -> int:
     elif args.execute:
         from regrasp_tamp.closed_loop import execute_closed_loop
 
-        print("[4/5] executing the plan in Drake's physics simulation, closed loop (a pick re-aimed, or a re-plan, "
-              "after a placement that drifts)")
+        print("[4/5] executing the plan in Drake's physics simulation, closed loop (the next pick or place re-aimed, "
+              "or a re-plan, after a step that drifts)")
         looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed)
         for line in looped.summary_lines():
             print("      " + line)

@@ -65,7 +65,7 @@ class ClosedLoopExecution:
 
     def summary_lines(self) -> list[str]:
         head = "executed" if self.success else f"execution failed: {self.reason}"
-        lines = [f"{head} ({self.reaims} re-aimed picks, {self.replans} re-plans)"]
+        lines = [f"{head} ({self.reaims} re-aimed picks or places, {self.replans} re-plans)"]
         for k, ((plan, run), origin) in enumerate(zip(self.segments, self.origins)):
             lines.append(f" segment {k + 1} ({origin}): {len(plan.steps)} steps, {len(run.steps)} run"
                          + (f", drifted: {run.reason}" if run.drifted else ""))
