@@ -11,6 +11,8 @@ transfer come from the motion planner, which re-checks every trajectory densely 
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from regrasp_tamp.collision import CollisionWorld, HeldObject
@@ -20,6 +22,7 @@ from regrasp_tamp.plan import Step, Trajectory
 from regrasp_tamp.scene import Grasp
 
 FINGER_TIME_S = 0.6
+PADDED_TRANSFER_TIME_S = 1.0  # RRT-Connect's budget for a transfer with the clearance margin, before one without
 
 
 def _hold(q: np.ndarray, opening_from: float, opening_to: float) -> Trajectory:
@@ -92,8 +95,10 @@ class MotionSteps:
         with world.scoped():
             world.set_arrangement({n: X for n, X in poses.items() if n != op.object_name})
             world.set_held(HeldObject(op.object_name, grasp))
+            padded_try = replace(self.config.carrying(),
+                                 planning_time_s=min(self.config.planning_time_s, PADDED_TRANSFER_TIME_S))
             with world.padded(self.config.carry_clearance_m):
-                transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
+                transfer = self._free(q_from, op.q_preplace, grasp.width, padded_try)
             if transfer is None:  # e.g. the lift ends closer than that to a support: without the margin
                 transfer = self._free(q_from, op.q_preplace, grasp.width, self.config.carrying())
             if transfer is None:
