@@ -4,7 +4,8 @@ Every placement the search builds an edge to is first checked with the dataset's
 on the scene's models (`certified`: moved to where physics brings it to rest, or dropped); the
 verdicts are shared by the nodes where the same two bodies meet in the same poses. A candidate
 plan's placements may also have to hold in Drake, the engine plans are executed in
-(`holds_in_drake`, `PlannerConfig.drake_check_plans`).
+(`holds_in_drake`, `PlannerConfig.drake_check_plans`), and a plan's picks of what it placed are aimed
+where Drake brings it to rest (`aimed_pick`).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.operations import GraspOperation
 from regrasp_tamp.plan import TABLE, Node, Placement
 from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
@@ -20,6 +22,7 @@ from regrasp_tamp.stability_worker import Pending, in_worker, tilt_verdicts
 # `recovers`'s tilts checked as an edge is built: +-x_W caught 24 of the 27 failing poses of 7 benchmark
 # scenes (twentieth session; +x_W alone 19)
 EAGER_TILTS = 2
+UPRIGHT_TOL_DEG = 3.0  # a support tipped further than this from how it stands on the table is not settled in Drake
 
 
 class PhysicsCertification:
@@ -30,6 +33,7 @@ class PhysicsCertification:
         self._ahead: dict[tuple, Pending] = {}  # `certified`'s checks under way in the physics worker
         self._recoveries: dict[tuple, bool] = {}  # (rest pose key, tilt axis) -> `recovers_from_tilt`
         self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
+        self._drake_rests: dict[tuple, np.ndarray | None] = {}  # `drake_rest_pose`, by the bodies and poses
 
     def certified(self, node: Node, placement: Placement, recovery: bool = True,
                   ahead: Placement | None = None) -> Placement | None:
@@ -117,6 +121,51 @@ class PhysicsCertification:
                 tol_m, tol_deg = self.config.drake_agreement
             self._drake_verdicts[child_id] = result.stable and shift_m <= tol_m and turn_deg <= tol_deg
         return self._drake_verdicts[child_id]
+
+    def drake_rest_pose(self, poses: dict[str, np.ndarray], name: str, support: str) -> np.ndarray | None:
+        """X_WO where Drake's hydroelastic physics brings `name`, let go at `poses[name]`, to rest on
+        `support`: the table, or a support upright on the table (as `DrakeOracle` settles it), itself
+        first brought to rest from `poses[support]`. None where that is not predicted: a support
+        tipped over, or an object that does not stay. (Both bodies sink into what they rest on, ~1 mm
+        each with the library's compliance: the certified poses are PyBullet's.)"""
+        X_WO = poses[name]
+        X_WS = np.eye(4)
+        if support == TABLE:
+            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
+            X_WS_rest, support_asset = X_WS, None
+        else:
+            X_WS, support_asset = poses[support], get_asset(self.assets[support])
+            R_upright = drake_oracle().settled_support_pose(support_asset)[:3, :3]
+            if R_upright[:, 2] @ X_WS[:3, 2] < np.cos(np.radians(UPRIGHT_TOL_DEG)):
+                return None
+            X_WS_rest = self.drake_rest_pose(poses, support, TABLE)
+            if X_WS_rest is None:
+                return None
+        key = (name, support, X_WO.tobytes(), X_WS.tobytes())
+        if key not in self._drake_rests:
+            with self.timer.time("placement_check"):
+                result = drake_oracle().check(get_asset(self.assets[name]), support_asset, np.linalg.inv(X_WS) @ X_WO,
+                                              raise_m=0.0)
+            self._drake_rests[key] = X_WS_rest @ result.X_SO_rest if result.stable else None
+        return self._drake_rests[key]
+
+    def aimed_pick(self, poses: dict[str, np.ndarray], op: GraspOperation,
+                   support: str) -> tuple[dict[str, np.ndarray], GraspOperation]:
+        """(the arrangement, the grasping operation) to pick `op`'s object, which the plan placed on
+        `support`: at `drake_rest_pose` when the same grasp is a valid operation there too (the
+        plan is executed in Drake, and the placement's sink would take the contact points 3-4 mm from
+        the grasp's), else `poses` and `op`."""
+        X_WO = self.drake_rest_pose(poses, op.object_name, support)
+        if X_WO is None:
+            return poses, op
+        aimed = {**poses, op.object_name: X_WO}
+        with self.timer.time("edges"):
+            self.world.set_held(None)
+            self.world.set_arrangement(aimed)
+            if self.checker.screen_grasp(op.object_name, op.grasp, X_WO) is not None:
+                return poses, op
+            aimed_op = self.checker.check_grasp(op.object_name, op.grasp, X_WO=X_WO)
+        return (aimed, aimed_op) if aimed_op.success else (poses, op)
 
 
 __all__ = ["PhysicsCertification"]

@@ -1,11 +1,12 @@
 """Independent dense collision re-check of a whole plan, as stored (the sampled trajectories).
 
 The plan is replayed in a fresh `CollisionWorld`: the hand is empty or holds the object the steps
-say, objects rest where the steps put them, the fingers follow the opening channel. Consecutive
-samples are joined by straight joint segments sampled so that no robot point moves more than
-`step_m`, and every sample must be collision-free. Exempt, as in the operation checks: the
-fingers while they close or open on the object, and the held object within `contact_tolerance_m`
-(height of the gripper) of where it rests on its support, since it is in contact there.
+say, objects rest where the steps put them (or where a pick finds them), the fingers follow the
+opening channel. Consecutive samples are joined by straight joint segments sampled so that no
+robot point moves more than `step_m`, and every sample must be collision-free. Exempt, as in the
+operation checks: the fingers while they close or open on the object, and the held object within
+`contact_tolerance_m` (height of the gripper) of where it rests on its support, since it is in
+contact there.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ def recheck_plan(plan: Plan, scene: Scene, step_m: float = STEP_M) -> list[str]:
     poses = {o.name: o.X_WO for o in scene.objects if o.X_WO is not None}
     problems = []
     for index, step in enumerate(plan.steps, start=1):
+        if step.kind == "pick" and step.object_name in poses:
+            poses[step.object_name] = step.X_WO  # where the pick finds it (`PhysicsCertification.aimed_pick`)
         q, opening = step.trajectory.q, step.trajectory.opening
         closed = opening <= step.grasp.width + 1e-4
         fingers_still = np.concatenate([[True], np.abs(np.diff(opening)) <= 1e-9])

@@ -74,14 +74,16 @@ class DrakeOracle:
         return self._settled[support.name]
 
     def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
-              dynamics: Dynamics = NOMINAL) -> StabilityResult:
+              dynamics: Dynamics = NOMINAL, raise_m: float | None = None) -> StabilityResult:
+        """The protocol: the object dropped from `raise_m` (default the protocol's) above X_SO; 0 is
+        how the robot lets it go, in place."""
         if dynamics != NOMINAL:
             raise ValueError("the Drake oracle runs nominal dynamics only")
         c = self.config
         X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
         X_WO_target = X_WS @ X_SO
         X_WO_start = X_WO_target.copy()
-        X_WO_start[2, 3] += c.raise_m
+        X_WO_start[2, 3] += c.raise_m if raise_m is None else raise_m
         diagram, plant, scene_graph, object_body, support_body = self._build(obj, support)
         context = diagram.CreateDefaultContext()
         plant_context = plant.GetMyContextFromRoot(context)

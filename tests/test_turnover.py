@@ -204,6 +204,36 @@ def test_a_placement_holds_in_drake_where_drake_brings_it_to_rest_there():
     assert search.holds_in_drake(root, 1, Placement(target, f"{TABLE}@0", lifted, 0.9))  # a child's verdict is kept
 
 
+def test_a_pick_of_what_the_plan_placed_is_aimed_where_drake_brings_it_to_rest():
+    """`aimed_pick`: the target set on the table at PyBullet's rest pose sinks in Drake (the library's
+    compliant contact); the pick of it is a valid operation at Drake's rest pose, the same grasp
+    in the object, and none is predicted on a support that lies tipped over."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.grasping import grasps_match
+    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.stability import pose_change
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
+    target = scene.target_object
+    search.turn_graph(target)
+    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    poses = {**root.poses, target: resting.X_WO}
+    X_WO_drake = search.drake_rest_pose(poses, target, TABLE)
+    shift_m, turn_deg = pose_change(resting.X_WO, X_WO_drake)
+    assert 0.0003 < resting.X_WO[2, 3] - X_WO_drake[2, 3] and shift_m < 0.005 and turn_deg < 3.0
+    child = search.add_node(poses, root.id, 1, supports=root.supports)
+    op = next(search.pick(child, target, k) for k in range(len(search.pick_grasps(child, target)))
+              if search.pick(child, target, k) is not None)
+    aimed_poses, aimed = search.aimed_pick(child.poses, op, TABLE)
+    assert aimed.success and np.allclose(aimed.X_WO, X_WO_drake) and np.allclose(aimed_poses[target], X_WO_drake)
+    assert grasps_match(aimed.grasp, op.grasp, position_tol_m=1e-9, angle_tol_deg=1e-6)
+    support = next(n for n in root.poses if n != target)
+    tipped = dict(poses)
+    tipped[support] = root.poses[support] @ np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])
+    assert search.drake_rest_pose(tipped, target, support) is None
+
+
 def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candidate_plan(monkeypatch):
     """`recovers` drops the resting pose from the +-x_W tilts when `certified` builds an edge, and from
     the +-y_W tilts only when `realise` takes it into a candidate plan, which drops the child whose
