@@ -15,7 +15,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.operations import GraspOperation
 from regrasp_tamp.plan import TABLE, Node, Placement
-from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
+from regrasp_tamp.stability import NOMINAL, TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
 from regrasp_tamp.stability_worker import Pending, in_worker, tilt_verdicts
 
@@ -33,7 +33,8 @@ class PhysicsCertification:
         self._ahead: dict[tuple, Pending] = {}  # `certified`'s checks under way in the physics worker
         self._recoveries: dict[tuple, bool] = {}  # (rest pose key, tilt axis) -> `recovers_from_tilt`
         self._drake_verdicts: dict[int, bool] = {}  # child id -> `holds_in_drake`
-        self._drake_rests: dict[tuple, np.ndarray | None] = {}  # `drake_rest_pose`, by the bodies and poses
+        self._drake_rests: dict[tuple, np.ndarray | None] = {}  # `drake_rest_pose`'s X_SO at rest, per trial
+        self._drake_ahead: dict[tuple, Pending] = {}  # its trials under way in the physics worker
 
     def certified(self, node: Node, placement: Placement, recovery: bool = True,
                   ahead: Placement | None = None) -> Placement | None:
@@ -102,9 +103,7 @@ class PhysicsCertification:
         """(object asset, support asset or None for the table, X_WS) to judge `placement` at `node`."""
         support = placement.support.split("@")[0]
         if support == TABLE:
-            X_WS = np.eye(4)
-            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
-            return get_asset(self.assets[placement.object_name]), None, X_WS
+            return get_asset(self.assets[placement.object_name]), None, self._table_frame()
         return get_asset(self.assets[placement.object_name]), get_asset(self.assets[support]), node.poses[support]
 
     def holds_in_drake(self, parent: Node, child_id: int, placement: Placement) -> bool:
@@ -124,30 +123,70 @@ class PhysicsCertification:
 
     def drake_rest_pose(self, poses: dict[str, np.ndarray], name: str, support: str) -> np.ndarray | None:
         """X_WO where Drake's hydroelastic physics brings `name`, let go at `poses[name]`, to rest on
-        `support`: the table, or a support upright on the table (as `DrakeOracle` settles it), itself
+        `support`: the table, or a support upright on the table (z_S up, as `DrakeOracle` settles it), itself
         first brought to rest from `poses[support]`. None where that is not predicted: a support
         tipped over, or an object that does not stay. (Both bodies sink into what they rest on, ~1 mm
         each with the library's compliance: the certified poses are PyBullet's.)"""
-        X_WO = poses[name]
-        X_WS = np.eye(4)
-        if support == TABLE:
-            X_WS[2, 3] = float(self.scene.X_WT[2, 3])
-            X_WS_rest, support_asset = X_WS, None
-        else:
-            X_WS, support_asset = poses[support], get_asset(self.assets[support])
-            R_upright = drake_oracle().settled_support_pose(support_asset)[:3, :3]
-            if R_upright[:, 2] @ X_WS[:3, 2] < np.cos(np.radians(UPRIGHT_TOL_DEG)):
+        trials = self._let_go_trials(poses, name, support)
+        if trials is None:
+            return None
+        X_WS_rest = self._table_frame()
+        for key, obj, support_asset, X_SO in reversed(trials):  # the support's first
+            if key not in self._drake_rests:
+                pending = self._drake_ahead.pop(key, None)
+                with self.timer.time("placement_check"):
+                    result = pending.result() if pending is not None else \
+                        drake_oracle().check(obj, support_asset, X_SO, NOMINAL, 0.0)
+                self._drake_rests[key] = result.X_SO_rest if result.stable else None
+            if self._drake_rests[key] is None:
                 return None
-            X_WS_rest = self.drake_rest_pose(poses, support, TABLE)
-            if X_WS_rest is None:
+            X_WS_rest = X_WS_rest @ self._drake_rests[key]
+        return X_WS_rest
+
+    def drake_rests_ahead(self, aims: dict[tuple[int, str], str]) -> None:
+        """Start the trials of `drake_rest_pose` for each of `aims` (`aimed_picks`; the search's
+        `nodes`) in the physics worker (`stability_worker.in_worker`), to be taken up when asked for."""
+        for (node_id, name), support in aims.items():
+            poses = self.nodes[node_id].poses
+            for key, obj, support_asset, X_SO in self._let_go_trials(poses, name, support) or ():
+                if key not in self._drake_rests and key not in self._drake_ahead:
+                    pending = in_worker("drake_check", obj, support_asset, X_SO, NOMINAL, 0.0)
+                    if pending is not None:
+                        self._drake_ahead[key] = pending
+
+    def _let_go_trials(self, poses: dict[str, np.ndarray], name: str, support: str) -> list[tuple] | None:
+        """(key, object asset, support asset or None, X_SO) of each Drake trial `drake_rest_pose`
+        needs: `name` on `support`, then the support on the table; None if a support is tipped over."""
+        trials = []
+        while support != TABLE:
+            support_asset = get_asset(self.assets[support])
+            if poses[support][2, 2] < np.cos(np.radians(UPRIGHT_TOL_DEG)):  # the library's supports stand on z_S
                 return None
-        key = (name, support, X_WO.tobytes(), X_WS.tobytes())
-        if key not in self._drake_rests:
-            with self.timer.time("placement_check"):
-                result = drake_oracle().check(get_asset(self.assets[name]), support_asset, np.linalg.inv(X_WS) @ X_WO,
-                                              raise_m=0.0)
-            self._drake_rests[key] = X_WS_rest @ result.X_SO_rest if result.stable else None
-        return self._drake_rests[key]
+            trials.append((name, support_asset, poses[support]))
+            name, support = support, TABLE
+        trials.append((name, None, self._table_frame()))
+        return [((name, support_asset and support_asset.name, poses[name].tobytes(), X_WS.tobytes()),
+                 get_asset(self.assets[name]), support_asset, np.linalg.inv(X_WS) @ poses[name])
+                for name, support_asset, X_WS in trials]
+
+    def _table_frame(self) -> np.ndarray:
+        X_WT = np.eye(4)
+        X_WT[2, 3] = float(self.scene.X_WT[2, 3])
+        return X_WT
+
+    def aimed_picks(self, path: list[Node]) -> dict[tuple[int, str], str]:
+        """(node id, object) -> support, for each pick along `path` (the search's `path_to`; its
+        `edges`) of an object the path has placed before, the final pick of the target included."""
+        placed: dict[str, str] = {}
+        aims = {}
+        for parent, child in zip(path[:-1], path[1:]):
+            edge = self.edges[child.id]
+            if edge.pick is not None and edge.object_name in placed:
+                aims[(parent.id, edge.object_name)] = placed[edge.object_name]
+            placed[edge.object_name] = edge.placement.support.split("@")[0]
+        if self.target in placed:
+            aims[(path[-1].id, self.target)] = placed[self.target]
+        return aims
 
     def aimed_pick(self, poses: dict[str, np.ndarray], op: GraspOperation,
                    support: str) -> tuple[dict[str, np.ndarray], GraspOperation]:

@@ -437,11 +437,12 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                     self.config.drake_check_plans and not self.holds_in_drake(parent, child.id, edge.placement)):
                 self.dead.add(child.id)
                 return None
-        placed: dict[str, str] = {}  # object -> its support, for those this plan has placed so far
+        aims = self.aimed_picks(path)
+        self.drake_rests_ahead(aims)
         for parent, child in zip(path[:-1], path[1:]):
             edge = self.edges[child.id]
             if edge.pick is not None:
-                pick = self.pick_step(q, parent, edge.pick, placed)
+                pick = self.pick_step(q, parent, edge.pick, aims)
                 if pick is None:
                     self.dead.add(child.id)
                     return None
@@ -449,25 +450,24 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                 q = pick.trajectory.q[-1]
             self.set_world(parent)
             grasp = edge.pick.grasp if edge.pick is not None else parent.held_grasp
-            placed[edge.object_name] = edge.placement.support.split("@")[0]
-            step = self.motion.place_step(q, edge.place, grasp, parent.poses, placed[edge.object_name])
+            step = self.motion.place_step(q, edge.place, grasp, parent.poses, edge.placement.support.split("@")[0])
             if step is None:
                 self.dead.add(child.id)
                 return None
             steps.append(step)
             q = edge.place.q_retreat
-        final = self.pick_step(q, goal, goal_op, placed)
+        final = self.pick_step(q, goal, goal_op, aims)
         if final is None:
             self.dead.add(goal.id)
             return None
         steps.append(final)
         return steps
 
-    def pick_step(self, q: np.ndarray, node: Node, op: GraspOperation, placed: dict[str, str]) -> Step | None:
-        """The pick step of `op` at `node` from q, aimed (`aimed_pick`) if the plan placed the object."""
+    def pick_step(self, q: np.ndarray, node: Node, op: GraspOperation, aims: dict[tuple[int, str], str]) -> Step | None:
+        """The pick step of `op` at `node` from q, aimed (`aimed_pick`) where `aims` has it."""
         poses = node.poses
-        if op.object_name in placed:
-            poses, op = self.aimed_pick(poses, op, placed[op.object_name])
+        if (node.id, op.object_name) in aims:
+            poses, op = self.aimed_pick(poses, op, aims[(node.id, op.object_name)])
         self.set_world(node)
         return self.motion.pick_step(q, op, poses)
 

@@ -1,12 +1,13 @@
-"""A second PyBullet process for the planner's physics checks (the planner itself runs in one
+"""A second physics process for the planner's checks (the planner itself runs in one
 thread): every second tilted drop of `BulletOracle.recovers_from_tilt` (`tilt_verdicts`),
 and the next candidate's `BulletOracle.rest_pose` while this process checks the current one
-(`in_worker`).
+(`in_worker`); a candidate plan's Drake trials (`DrakeOracle.check`, for its aimed picks) while
+this process plans its motions.
 
 PyBullet's trials do not depend on what a process simulated before (each creates its bodies
-afresh), so an answer of the second process is the one this process would have found, and the
-plans are the same with the worker, without it, or while it is still starting (everything is then
-simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
+afresh), nor Drake's (each runs in a fresh context), so an answer of the second process is the one
+this process would have found, and the plans are the same with the worker, without it, or while it
+is still starting (everything is then simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
 """
 
 from __future__ import annotations
@@ -84,7 +85,11 @@ def start_worker() -> None:
 
 
 def _run(method: str, obj: str, support: str | None, X_SO: np.ndarray, *args):
-    """`bullet_oracle().method(...)` with the assets named."""
+    """`bullet_oracle().method(...)` with the assets named; "drake_check": `drake_oracle().check(...)`."""
+    if method == "drake_check":
+        from regrasp_tamp.stability_drake import drake_oracle
+
+        return drake_oracle().check(get_asset(obj), support and get_asset(support), X_SO, *args)
     return getattr(bullet_oracle(), method)(get_asset(obj), support and get_asset(support), X_SO, *args)
 
 
@@ -105,7 +110,7 @@ class Pending:
 
 def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, *args) -> Pending | None:
     """`bullet_oracle().method(obj, support, X_SO, *args)` started in the worker (`recovers_from_tilt`
-    or `rest_pose`), or None when the worker is not ready."""
+    or `rest_pose`; "drake_check": `drake_oracle().check`), or None when the worker is not ready."""
     worker = _worker()
     if worker is None or not worker.available():
         return None

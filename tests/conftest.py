@@ -31,3 +31,20 @@ def teaser_plan(teaser_path):
 
     scene = Scene.from_yaml(teaser_path)
     return scene, solve_regrasp(scene, time_limit=120.0, seed=0)
+
+
+@pytest.fixture(scope="session")
+def physics_worker():
+    """The planner's second physics process (`stability_worker`), ready for requests."""
+    import time
+
+    from regrasp_tamp import stability_worker
+
+    worker = stability_worker._worker()
+    if worker is None:
+        pytest.skip("the physics worker is turned off (REGRASP_PHYSICS_WORKER=0)")
+    deadline = time.monotonic() + 60.0
+    while not worker.available() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert worker.available(), "the physics worker did not start"
+    return worker

@@ -313,3 +313,26 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
     for X in seeds:
         assert (vertices @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005  # on the box, not the table
         assert np.allclose(X[2, :3], R_WO[2])  # turned about the vertical only
+
+
+def test_a_pick_of_what_the_plan_placed_aims_where_drake_lets_it_rest():
+    """bench_09 (pick the target, place it on the box, pick it in the target grasp): the last pick
+    finds the target where Drake brings it to rest, a few mm into the box and the box into the
+    table (`PhysicsCertification.aimed_pick`), not at the certified (PyBullet) pose it was set down
+    at; its fingers close there, and the plan passes the dense re-check with that pose."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.collision import CollisionWorld
+    from regrasp_tamp.grasping import X_OG_from_grasp
+    from regrasp_tamp.plan_check import recheck_plan
+
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_09.yaml")
+    plan = solve_regrasp(scene, time_limit=60.0, seed=0)
+    assert plan.success, plan.reason
+    place, pick = plan.steps[-2:]
+    assert (place.kind, pick.kind, place.object_name, pick.object_name) == ("place", "pick", *2 * [scene.target_object])
+    shift_m, turn_deg = pose_change(place.X_WO, pick.X_WO)
+    assert place.X_WO[2, 3] - pick.X_WO[2, 3] > 0.001 and shift_m < 0.006 and turn_deg < 3.0
+    closed = int(np.flatnonzero(pick.trajectory.opening <= pick.grasp.width + 1e-4)[0])
+    X_WG = CollisionWorld(scene).X_WG(pick.trajectory.q[closed])
+    np.testing.assert_allclose(X_WG[:3, 3], (pick.X_WO @ X_OG_from_grasp(pick.grasp))[:3, 3], atol=0.001)
+    assert recheck_plan(plan, scene) == []

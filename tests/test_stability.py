@@ -140,21 +140,13 @@ def test_resuming_a_strided_dataset_with_more_pairs_renders_their_clouds(tmp_pat
     assert all(dataset.views(name).shape == (4, 1024, 3) for name in names)
 
 
-def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle):
+def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle, physics_worker):
     """`tilt_verdicts` simulates every second tilt in the worker process, and `in_worker` any
     oracle call: its answers are the ones this process finds, bit for bit (tilts that a pose
     recovers from and ones that topple it; rest poses)."""
-    import time
-
     from regrasp_tamp import stability_worker
 
-    worker = stability_worker._worker()
-    if worker is None:
-        pytest.skip("the physics worker is turned off (REGRASP_PHYSICS_WORKER=0)")
-    deadline = time.monotonic() + 60.0
-    while not worker.available() and time.monotonic() < deadline:
-        time.sleep(0.2)
-    assert worker.available(), "the physics worker did not start"
+    worker = physics_worker
     hammer, mug = get_asset("hammer_00"), get_asset("mug_00")
     upright = pose([0, 0, -hammer.mesh.bounds[0, 0]], [0, -np.pi / 2, 0])
     for obj, support, X_SO in ((hammer, None, pose([0, 0, 0])), (hammer, None, upright),

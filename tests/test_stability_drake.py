@@ -27,3 +27,20 @@ def test_a_fork_lying_on_the_table_is_stable_in_drake():
     fork = get_asset("fork_00")
     result = DrakeOracle().check(fork, None, np.eye(4))
     assert result.stable and result.reason == "stable" and result.object_translation_m < 0.005
+
+
+def test_a_drake_trial_in_the_physics_worker_is_this_processs(physics_worker):
+    """`in_worker("drake_check", ...)` (a candidate plan's aimed picks): the verdict and rest pose
+    this process finds, for a spoon let go in a bowl and one let go 5 cm above its rim."""
+    from regrasp_tamp.stability import NOMINAL
+    from regrasp_tamp.stability_drake import drake_oracle
+    from regrasp_tamp.stability_worker import in_worker
+
+    spoon, bowl = get_asset("spoon_00"), get_asset("bowl_00")
+    inside, above = np.eye(4), np.eye(4)
+    inside[2, 3], above[2, 3] = 0.02, bowl.extents_m[2] + 0.05
+    for X_SO in (inside, above):
+        there = in_worker("drake_check", spoon, bowl, X_SO, NOMINAL, 0.0).result()
+        here = drake_oracle().check(spoon, bowl, X_SO, NOMINAL, 0.0)
+        assert (there.stable, there.reason) == (here.stable, here.reason)
+        assert max(pose_change(here.X_SO_rest, there.X_SO_rest)) < 1e-6
