@@ -4,8 +4,8 @@ Every placement the search builds an edge to is first checked with the dataset's
 on the scene's models (`certified`: moved to where physics brings it to rest, or dropped); the
 verdicts are shared by the nodes where the same two bodies meet in the same poses. A candidate
 plan's placements may also have to hold in Drake, the engine plans are executed in
-(`holds_in_drake`, `PlannerConfig.drake_check_plans`), and a plan's picks of what it placed are aimed
-where Drake brings it to rest (`aimed_pick`).
+(`holds_in_drake`, `PlannerConfig.drake_check_plans`), and a plan's picks of what it placed are
+aimed where Drake brings it to rest (`aimed_pick`).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from regrasp_tamp.stability_worker import Pending, in_worker, tilt_verdicts
 # `recovers`'s tilts checked as an edge is built: +-x_W caught 24 of the 27 failing poses of 7 benchmark
 # scenes (twentieth session; +x_W alone 19)
 EAGER_TILTS = 2
-UPRIGHT_TOL_DEG = 3.0  # a support tipped further than this from how it stands on the table is not settled in Drake
+UPRIGHT_TOL_DEG = 3.0  # `drake_rest_pose`: no prediction on a support whose z_S is tipped further from z_W
 
 
 class PhysicsCertification:
@@ -123,9 +123,9 @@ class PhysicsCertification:
 
     def drake_rest_pose(self, poses: dict[str, np.ndarray], name: str, support: str) -> np.ndarray | None:
         """X_WO where Drake's hydroelastic physics brings `name`, let go at `poses[name]`, to rest on
-        `support`: the table, or a support upright on the table (z_S up, as `DrakeOracle` settles it), itself
-        first brought to rest from `poses[support]`. None where that is not predicted: a support
-        tipped over, or an object that does not stay. (Both bodies sink into what they rest on, ~1 mm
+        `support`: the table, or a support upright on the table (z_S up, as `DrakeOracle` settles
+        it), itself first brought to rest from `poses[support]`. None where that is not predicted: a
+        support tipped over, or an object that does not stay. (Both bodies sink into what they rest on, ~1 mm
         each with the library's compliance: the certified poses are PyBullet's.)"""
         trials = self._let_go_trials(poses, name, support)
         if trials is None:
