@@ -15,7 +15,7 @@ import numpy as np
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.operations import GraspOperation
 from regrasp_tamp.plan import TABLE, Node, Placement
-from regrasp_tamp.stability import NOMINAL, TILT_AXES, bullet_oracle, pose_change
+from regrasp_tamp.stability import TILT_AXES, bullet_oracle, pose_change
 from regrasp_tamp.stability_drake import drake_oracle
 from regrasp_tamp.stability_worker import Pending, in_worker, tilt_verdicts
 
@@ -122,22 +122,23 @@ class PhysicsCertification:
         return self._drake_verdicts[child_id]
 
     def drake_rest_pose(self, poses: dict[str, np.ndarray], name: str, support: str) -> np.ndarray | None:
-        """X_WO where Drake's hydroelastic physics brings `name`, let go at `poses[name]`, to rest on
-        `support`: the table, or a support upright on the table (z_S up, as `DrakeOracle` settles
-        it), itself first brought to rest from `poses[support]`. None where that is not predicted: a
-        support tipped over, or an object that does not stay. (Both bodies sink into what they rest on, ~1 mm
-        each with the library's compliance: the certified poses are PyBullet's.)"""
+        """X_WO where Drake's hydroelastic physics (the engine plans are executed in) brings `name`, let
+        go at `poses[name]`, to rest on `support` (`DrakeOracle.rest_pose`: where it stays, or where it
+        topples or slides to and then stays): the table, or a support upright on the table (z_S up, as
+        `DrakeOracle` settles it) that itself stays where it is let go at `poses[support]`. None where
+        that is not predicted: a support tipped over or moving, or an object that falls off. (Both
+        bodies sink into what they rest on, ~1 mm each with the library's compliance: the certified
+        poses are PyBullet's.)"""
         trials = self._let_go_trials(poses, name, support)
         if trials is None:
             return None
         X_WS_rest = self._table_frame()
-        for key, obj, support_asset, X_SO in reversed(trials):  # the support's first
+        for key, args in reversed(trials):  # the support's first
             if key not in self._drake_rests:
                 pending = self._drake_ahead.pop(key, None)
                 with self.timer.time("placement_check"):
-                    result = pending.result() if pending is not None else \
-                        drake_oracle().check(obj, support_asset, X_SO, NOMINAL, 0.0)
-                self._drake_rests[key] = result.X_SO_rest if result.stable else None
+                    self._drake_rests[key] = pending.result() if pending is not None else \
+                        drake_oracle().rest_pose(*args)
             if self._drake_rests[key] is None:
                 return None
             X_WS_rest = X_WS_rest @ self._drake_rests[key]
@@ -148,15 +149,16 @@ class PhysicsCertification:
         `nodes`) in the physics worker (`stability_worker.in_worker`), to be taken up when asked for."""
         for (node_id, name), support in aims.items():
             poses = self.nodes[node_id].poses
-            for key, obj, support_asset, X_SO in self._let_go_trials(poses, name, support) or ():
+            for key, args in self._let_go_trials(poses, name, support) or ():
                 if key not in self._drake_rests and key not in self._drake_ahead:
-                    pending = in_worker("drake_check", obj, support_asset, X_SO, NOMINAL, 0.0)
+                    pending = in_worker("drake_rest_pose", *args)
                     if pending is not None:
                         self._drake_ahead[key] = pending
 
     def _let_go_trials(self, poses: dict[str, np.ndarray], name: str, support: str) -> list[tuple] | None:
-        """(key, object asset, support asset or None, X_SO) of each Drake trial `drake_rest_pose`
-        needs: `name` on `support`, then the support on the table; None if a support is tipped over."""
+        """(key, `DrakeOracle.rest_pose` arguments) of each Drake trial `drake_rest_pose` needs: `name`
+        on `support`, free to topple or slide, then each support on the table, where it must stay;
+        None if a support is tipped over."""
         trials = []
         while support != TABLE:
             support_asset = get_asset(self.assets[support])
@@ -165,9 +167,10 @@ class PhysicsCertification:
             trials.append((name, support_asset, poses[support]))
             name, support = support, TABLE
         trials.append((name, None, self._table_frame()))
-        return [((name, support_asset and support_asset.name, poses[name].tobytes(), X_WS.tobytes()),
-                 get_asset(self.assets[name]), support_asset, np.linalg.inv(X_WS) @ poses[name])
-                for name, support_asset, X_WS in trials]
+        max_shifts_m = [self.config.max_settle_shift_m] + [0.0] * (len(trials) - 1)
+        return [((name, support_asset and support_asset.name, poses[name].tobytes(), X_WS.tobytes(), max_shift_m),
+                 (get_asset(self.assets[name]), support_asset, np.linalg.inv(X_WS) @ poses[name], max_shift_m))
+                for (name, support_asset, X_WS), max_shift_m in zip(trials, max_shifts_m)]
 
     def _table_frame(self) -> np.ndarray:
         X_WT = np.eye(4)
@@ -205,6 +208,5 @@ class PhysicsCertification:
                 return poses, op
             aimed_op = self.checker.check_grasp(op.object_name, op.grasp, X_WO=X_WO)
         return (aimed, aimed_op) if aimed_op.success else (poses, op)
-
 
 __all__ = ["PhysicsCertification"]

@@ -106,6 +106,21 @@ class DrakeOracle:
         return StabilityResult(stable, reason, np.linalg.inv(X_WS_rest) @ X_WO_rest, np.zeros((0, 3)), dp, dth, sp,
                                sth, simulator.get_context().get_time() - start)
 
+    def rest_pose(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, max_shift_m: float) -> np.ndarray | None:
+        """X_SO where the object, let go in place at X_SO, comes to rest on the support (or the table): where it
+        stays, or, when it topples, slides or sinks by at most `max_shift_m` and stays there when let go
+        again (as `BulletOracle.rest_pose`; 0: only where it stays). None if it does neither (fell off,
+        pushed the support)."""
+        result = self.check(obj, support, X_SO, NOMINAL, 0.0)
+        if not result.stable:
+            if result.reason not in ("toppled", "slid", "floating", "not_settled") or \
+                    result.object_translation_m > max_shift_m:
+                return None
+            result = self.check(obj, support, result.X_SO_rest, NOMINAL, 0.0)
+            if not result.stable:
+                return None
+        return result.X_SO_rest
+
     def _run(self, simulator, plant, plant_context, body) -> bool:
         c, d = self.config, self.drake_config
         start, still = simulator.get_context().get_time(), 0

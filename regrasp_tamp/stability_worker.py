@@ -85,12 +85,14 @@ def start_worker() -> None:
 
 
 def _run(method: str, obj: str, support: str | None, X_SO: np.ndarray, *args):
-    """`bullet_oracle().method(...)` with the assets named; "drake_check": `drake_oracle().check(...)`."""
-    if method == "drake_check":
+    """`bullet_oracle().method(...)` with the assets named; "drake_M": `drake_oracle().M(...)`."""
+    if method.startswith("drake_"):
         from regrasp_tamp.stability_drake import drake_oracle
 
-        return drake_oracle().check(get_asset(obj), support and get_asset(support), X_SO, *args)
-    return getattr(bullet_oracle(), method)(get_asset(obj), support and get_asset(support), X_SO, *args)
+        oracle, method = drake_oracle(), method.removeprefix("drake_")
+    else:
+        oracle = bullet_oracle()
+    return getattr(oracle, method)(get_asset(obj), support and get_asset(support), X_SO, *args)
 
 
 class Pending:
@@ -110,7 +112,7 @@ class Pending:
 
 def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, *args) -> Pending | None:
     """`bullet_oracle().method(obj, support, X_SO, *args)` started in the worker (`recovers_from_tilt`
-    or `rest_pose`; "drake_check": `drake_oracle().check`), or None when the worker is not ready."""
+    or `rest_pose`; "drake_M": `drake_oracle().M`), or None when the worker is not ready."""
     worker = _worker()
     if worker is None or not worker.available():
         return None

@@ -207,7 +207,8 @@ def test_a_placement_holds_in_drake_where_drake_brings_it_to_rest_there():
 def test_a_pick_of_what_the_plan_placed_is_aimed_where_drake_brings_it_to_rest():
     """`aimed_pick`: the target set on the table at PyBullet's rest pose sinks in Drake (the library's
     compliant contact); the pick of it is a valid operation at Drake's rest pose, the same grasp
-    in the object, and none is predicted on a support that lies tipped over."""
+    in the object; none is predicted where it falls farther than a placement may settle, or on a
+    support that lies tipped over."""
     from regrasp_tamp.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.grasping import grasps_match
     from regrasp_tamp.plan import TABLE, Placement
@@ -228,6 +229,11 @@ def test_a_pick_of_what_the_plan_placed_is_aimed_where_drake_brings_it_to_rest()
     aimed_poses, aimed = search.aimed_pick(child.poses, op, TABLE)
     assert aimed.success and np.allclose(aimed.X_WO, X_WO_drake) and np.allclose(aimed_poses[target], X_WO_drake)
     assert grasps_match(aimed.grasp, op.grasp, position_tol_m=1e-9, angle_tol_deg=1e-6)
+    dropped = {**child.poses, target: resting.X_WO.copy()}
+    dropped[target][2, 3] += 0.08  # let go 8 cm up, it falls farther than `max_settle_shift_m`
+    assert search.drake_rest_pose(dropped, target, TABLE) is None
+    kept_poses, kept = search.aimed_pick(dropped, op, TABLE)
+    assert kept_poses is dropped and kept is op
     support = next(n for n in root.poses if n != target)
     tipped = dict(poses)
     tipped[support] = root.poses[support] @ np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])
