@@ -43,6 +43,52 @@ def benchmark_scenes(num: int, directory: Path = BENCH_SCENES_DIR, seed: int = B
     return scenes
 
 
+def machine_reference_s(repeats: int = 3) -> dict[str, float]:
+    """Seconds a fixed workload takes (the median of `repeats`): pure Python, numpy and one-thread
+    torch kernels like the planner's, none of this package's code. This machine's speed drifts by
+    tens of per cent between sittings; benchmark medians from two runs compare only in proportion
+    to their references."""
+    import torch
+
+    rng = np.random.default_rng(0)
+    planes = rng.random((3, 64, 2048), dtype=np.float32)
+    generator = torch.Generator().manual_seed(0)
+    x = torch.randn(4096, 64, generator=generator)
+    weights = [torch.randn(64, 128, generator=generator) / 8, torch.randn(128, 128, generator=generator) / 11]
+
+    def python() -> None:
+        table: dict[int, list[int]] = {}
+        for i in range(2_000_000):
+            table.setdefault(i % 997, []).append(i * 3 % 7)
+
+    def numpy() -> None:
+        best = np.full(planes.shape[1:], np.inf, np.float32)
+        for i in range(1536):
+            d2 = ((planes - planes[:, :, i % 2048, None]) ** 2).sum(0)
+            np.minimum(best, d2, out=best)
+
+    def torch_kernels() -> None:
+        h = x
+        for _ in range(80):
+            h = torch.relu(x @ weights[0]) @ weights[1]
+        torch.cdist(h[:256, :3], h[:, :3]).topk(16, dim=-1, largest=False)
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        times: dict[str, list[float]] = {"python": [], "numpy": [], "torch": []}
+        for _ in range(repeats):
+            for name, work in (("python", python), ("numpy", numpy), ("torch", torch_kernels)):
+                start = time.perf_counter()
+                work()
+                times[name].append(time.perf_counter() - start)
+    finally:
+        torch.set_num_threads(threads)
+    out = {name: round(float(np.median(t)), 4) for name, t in times.items()}
+    out["total"] = round(sum(out.values()), 4)
+    return out
+
+
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
                           closed_loop: bool = False, planner: PlannerConfig | None = None,
@@ -55,6 +101,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
     planner = planner or PlannerConfig()
     scenes = benchmark_scenes(num_scenes)
     samplers = {m: make_sampler(m, models_dir, threads) for m in methods}
+    reference_before = machine_reference_s()
     rows = []
     for scene in tqdm(scenes, desc="regrasp benchmark", unit="scene"):
         for method, sampler in samplers.items():
@@ -85,6 +132,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                 if closed_loop:
                     row["executed_closed_loop_success"] = False
             rows.append(row)
+    machine = {"before": reference_before, "after": machine_reference_s()}
     summary = {}
     for method in methods:
         mine = [r for r in rows if r["method"] == method]
@@ -103,4 +151,4 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                 summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
     return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "planner": dataclasses.asdict(planner),
             "models": str(models_dir or "models"), "sampler_threads": getattr(samplers.get("learned"), "threads", None),
-            "summary": summary, "rows": rows}
+            "machine_reference_s": machine, "summary": summary, "rows": rows}

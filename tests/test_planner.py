@@ -5,6 +5,7 @@ import time
 from dataclasses import replace
 
 import numpy as np
+import pytest
 import yaml
 
 from regrasp_tamp.assets.library import get_asset
@@ -158,8 +159,14 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
     out = tmp_path / "bench.json"
     args = ["bench", "regrasp", "--scenes", "1", "--methods", "random", "--time-limit", "0.1"]
     assert main([*args, "--planner", "recovery_tilt_deg=5", "--planner", "max_depth=2", "--json", str(out)]) == 0
-    planner = json.loads(out.read_text())["planner"]
+    result = json.loads(out.read_text())
+    planner = result["planner"]
     assert planner["recovery_tilt_deg"] == 5.0 and planner["max_depth"] == 2
+    for when in ("before", "after"):  # the machine's speed, timed around the run
+        reference = result["machine_reference_s"][when]
+        assert 0.0 < reference["python"] < reference["total"]
+        parts = reference["python"] + reference["numpy"] + reference["torch"]
+        assert reference["total"] == pytest.approx(parts, abs=1e-3)
     assert main([*args, "--planner", "no_such_setting=1"]) == 2
     assert main([*args, "--planner", "max_depth=deep"]) == 2
     err = capsys.readouterr().err
