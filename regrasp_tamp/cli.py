@@ -343,6 +343,9 @@ def cmd_bench(args) -> int:
             executed += f" ({s['executed_closed_loop_success_rate']:.0%} closed loop)"
         print(f"{method:10s} success {s['success_rate']:.0%}{executed}, median {s['median_time_s']:.1f} s, "
               f"mean {s['mean_steps']:.1f} steps ({result['scenes']} scenes)")
+    machine = result["machine_reference_s"]
+    print(f"machine reference workload: {machine['before']['total']:.2f} s before the run, "
+          f"{machine['after']['total']:.2f} s after (times compare across runs in proportion to it)")
     return 0
 
 

@@ -169,8 +169,9 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
         assert reference["total"] == pytest.approx(parts, abs=1e-3)
     assert main([*args, "--planner", "no_such_setting=1"]) == 2
     assert main([*args, "--planner", "max_depth=deep"]) == 2
-    err = capsys.readouterr().err
-    assert "no_such_setting" in err and "max_depth must be of type int" in err
+    captured = capsys.readouterr()
+    assert "machine reference workload" in captured.out
+    assert "no_such_setting" in captured.err and "max_depth must be of type int" in captured.err
 
 
 def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
