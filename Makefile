@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: setup system-deps demo test bench lint clean-cache
+.PHONY: setup system-deps demo test bench lint clean-cache constraints
 
 setup: $(STAMP)
 
@@ -16,13 +16,13 @@ system-deps:
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq libusb-1.0-0; \
 	fi
 
-$(STAMP): pyproject.toml | system-deps
+$(STAMP): pyproject.toml constraints.txt | system-deps
 	@command -v $(PYTHON) >/dev/null || { echo "needs $(PYTHON)"; exit 1; }
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	# torch first and pinned: this resolves to the CPU build on this machine.
-	$(PY) -m pip install -q "torch==2.13.0"
-	$(PY) -m pip install -q -e ".[dev]"
+	$(PY) -m pip install -q -c constraints.txt "torch==2.13.0"
+	$(PY) -m pip install -q -c constraints.txt -e ".[dev]"
 	@touch $(STAMP)
 
 demo: setup system-deps
@@ -39,3 +39,8 @@ lint: setup
 
 clean-cache:
 	rm -rf .cache
+
+# Re-pin constraints.txt to what the venv holds (after a change to pyproject.toml's dependencies).
+constraints: setup
+	@{ sed -n '/^#/p' constraints.txt; $(PY) -m pip freeze | grep -v -i -E '^-e|^regrasp|^torch=='; } > constraints.tmp
+	@mv constraints.tmp constraints.txt

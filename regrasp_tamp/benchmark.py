@@ -9,6 +9,7 @@ The scenes are generated once by `scene_gen.generate_scene` (fixed seed) and kep
 from __future__ import annotations
 
 import dataclasses
+import os
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -89,6 +90,33 @@ def machine_reference_s(repeats: int = 3) -> dict[str, float]:
     return out
 
 
+def machine_description() -> dict:
+    """The CPU (model, cores, widest vector instructions) and the versions of the libraries the plans
+    depend on: two sittings on different CPUs or library releases can round the networks' and the
+    geometry's floats differently, and a search whose candidates tie can then take another way."""
+    import platform
+    from importlib.metadata import PackageNotFoundError, version
+
+    model, flags = platform.processor(), set()
+    cpuinfo = Path("/proc/cpuinfo")
+    if cpuinfo.exists():
+        for line in cpuinfo.read_text().splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "model name":
+                model = value.strip()
+            elif key.strip() == "flags":
+                flags = set(value.split())
+    versions = {}
+    for package in ("numpy", "scipy", "torch", "drake", "pybullet", "trimesh", "ompl", "open3d"):
+        try:
+            versions[package] = version(package)
+        except PackageNotFoundError:
+            versions[package] = None
+    vector = [f for f in ("avx2", "avx512f") if f in flags]
+    return {"cpu": model, "cores": os.cpu_count(), "vector_instructions": vector,
+            "python": platform.python_version(), "packages": versions}
+
+
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
                           closed_loop: bool = False, planner: PlannerConfig | None = None,
@@ -151,4 +179,4 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                 summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
     return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "planner": dataclasses.asdict(planner),
             "models": str(models_dir or "models"), "sampler_threads": getattr(samplers.get("learned"), "threads", None),
-            "machine_reference_s": machine, "summary": summary, "rows": rows}
+            "machine": machine_description(), "machine_reference_s": machine, "summary": summary, "rows": rows}

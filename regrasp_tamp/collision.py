@@ -54,6 +54,7 @@ HELD_GROUP = "held_object"
 HELD_MAX_HULLS = 4
 HULL_CUTS_VERSION = 1  # of `_hull_cuts`' cached answers: raise it when the cuts are chosen differently
 DEFAULT_STEP_M = 0.001
+TABLE_BODY = "table_top"  # the table's body in the station (and its name in `Contact`s)
 
 
 @dataclass(frozen=True)
@@ -527,14 +528,14 @@ class GripperProbe:
         parser.SetAutoRenaming(True)
         gripper = parser.AddModels(str(SDF_DIR / "gripper.sdf"))[0]
         table = parser.AddModels(str(SDF_DIR / "table.sdf"))[0]
-        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table_top", table), RigidTransform(scene.X_WT))
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(TABLE_BODY, table), RigidTransform(scene.X_WT))
         models = {o.name: (parser.AddModels(str(asset_sdf(get_asset(o.asset))))[0], o.asset) for o in scene.objects}
         plant.Finalize()
         self._diagram = builder.Build()
         self._plant = plant
         self._bodies = {name: plant.GetBodyByName(asset, model) for name, (model, asset) in models.items()}
         environment = GeometrySet()
-        for body in [plant.GetBodyByName("table_top", table), *self._bodies.values()]:
+        for body in [plant.GetBodyByName(TABLE_BODY, table), *self._bodies.values()]:
             environment.Add(plant.GetCollisionGeometriesForBody(body))
         self._diagram.scene_graph().collision_filter_manager().Apply(
             CollisionFilterDeclaration().ExcludeWithin(environment))  # only the gripper's contacts count

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.collision import DEFAULT_STEP_M, CollisionWorld, GripperProbe, HeldObject
+from regrasp_tamp.collision import DEFAULT_STEP_M, TABLE_BODY, CollisionWorld, GripperProbe, HeldObject
 from regrasp_tamp.grasp_synthesis import GraspCandidate, GripperGeometry
 from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M, X_OG_from_grasp, X_OGs_from_grasps
 from regrasp_tamp.kinematics import ArmIK, IkFailure, IkResult
@@ -58,6 +58,10 @@ class OperationConfig:
     lift_m: float = 0.05  # lift after grasping, and height of the pre-place pose, along +z_W
     contact_tolerance_m: float = 0.005  # height over which the object is in contact with its support
     finger_clearance_m: float = 0.002  # closing is checked down to width + 2x this
+    # The arm's clearance from the table at the grasp and place configurations, if less than the IK's
+    # (elsewhere, and from everything else, the IK's 1 mm): a pinch of a thin object lying there
+    # reaches down to the table. None: the IK's.
+    table_clearance_at_object_m: float | None = None
     approach_opening_m: float = GRIPPER_MAX_OPENING_M  # the open hand, for approach and release
     step_m: float = DEFAULT_STEP_M  # dense checks: no robot point moves more than this between samples
     max_line_deviation_m: float = 0.005  # straight-line segments: G's distance from the Cartesian line
@@ -170,7 +174,7 @@ class OperationChecker:
 
         plant = self.world.plant
         inspector = self.world.checker.model().scene_graph().model_inspector()
-        body = plant.GetBodyByName("table_top")
+        body = plant.GetBodyByName(TABLE_BODY)
         X_WT = self.world.scene.X_WT
         for g in plant.GetCollisionGeometriesForBody(body):
             shape = inspector.GetShape(g)
@@ -203,8 +207,16 @@ class OperationChecker:
     # ---- helpers ---------------------------------------------------------------------------
 
     def _solve(self, X_WG: np.ndarray, q_ref, in_collision: OperationFailure, what: str,
-               allow_flip: bool = False) -> IkResult:
+               allow_flip: bool = False, at_object: bool = False) -> IkResult:
+        """IK for G at X_WG; `at_object` (the grasp and place configurations): closer to the table
+        than the IK's clearance is allowed down to `table_clearance_at_object_m`."""
         result = self.ik.solve(X_WG, q_ref=q_ref, allow_flip=allow_flip)
+        nearest = self.config.table_clearance_at_object_m
+        if not result.success and at_object and nearest is not None and result.failure is IkFailure.IN_COLLISION:
+            nearer = self.ik.solve(X_WG, q_ref=q_ref, allow_flip=allow_flip, min_distance_m=nearest)
+            if nearer.success and all(c.other_body == TABLE_BODY
+                                      for c in self.world.contacts(nearer.q, self.ik.config.min_distance_m)):
+                return nearer
         if result.success:
             return result
         failure = OperationFailure.UNREACHABLE if result.failure is IkFailure.UNREACHABLE else in_collision
@@ -263,7 +275,8 @@ class OperationChecker:
                 world.set_held(None)
                 world.set_arrangement({name: X_WO})
                 world.set_gripper_opening(cfg.approach_opening_m)
-                result = self._solve(X_WG, q_ref, OperationFailure.GRASP_IN_COLLISION, "grasp", allow_flip=True)
+                result = self._solve(X_WG, q_ref, OperationFailure.GRASP_IN_COLLISION, "grasp", allow_flip=True,
+                                     at_object=True)
                 if result.flipped:
                     grasp = _swapped(grasp)
                     X_WG = X_WO @ X_OG_from_grasp(grasp)
@@ -391,7 +404,7 @@ class OperationChecker:
         try:
             with world.scoped():
                 world.set_held(held, attached=False)
-                q["place"] = self._solve(X_WG, q_ref, OperationFailure.PLACE_IN_COLLISION, "place").q
+                q["place"] = self._solve(X_WG, q_ref, OperationFailure.PLACE_IN_COLLISION, "place", at_object=True).q
                 X_pre = _translate(X_WG, [0.0, 0.0, cfg.lift_m])
                 q["pre"] = self._solve(X_pre, q["place"], OperationFailure.DESCENT_IN_COLLISION, "pre-place").q
                 samples, p = self._line_samples(q["pre"], q["place"], OperationFailure.DESCENT_IN_COLLISION,

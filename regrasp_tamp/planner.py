@@ -31,7 +31,13 @@ from regrasp_tamp.goal_steering import GoalSteering
 from regrasp_tamp.graph_search import best_first
 from regrasp_tamp.grasping import X_OG_from_grasp, axis_distance, closes_on_each, grasps_match
 from regrasp_tamp.motion_steps import MotionSteps
-from regrasp_tamp.operations import GraspOperation, OperationChecker, PlaceOperation, target_grasp_infeasibility
+from regrasp_tamp.operations import (
+    GraspOperation,
+    OperationChecker,
+    OperationConfig,
+    PlaceOperation,
+    target_grasp_infeasibility,
+)
 from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
@@ -53,6 +59,10 @@ class PlannerConfig:
     grasp_source: str = "cloud+model"  # the observed clouds' grasps, then the models' (`GraspStream`); "cloud", "model"
     max_com_offset_m: float = 0.03  # picks: the object's centre of mass this close to the finger axis
     fallback_com_offset_m: float | None = 0.05  # if the streams run dry, search again with picks this close
+    # ... and before that, with the arm this close to the table at grasps and placements (else the
+    # IK's 1 mm): a pinch of a thin object lying on the table reaches down to it (bench_19's spatula)
+    fallback_table_clearance_m: float | None = 0.0001
+    table_clearance_m: float | None = None  # the arm's clearance from the table there in this search
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     distinct_proposals: int = 12  # sampler placements kept per query before the yaw turns
@@ -92,7 +102,8 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
                  timer: StageTimer, clouds_W: dict, observed: dict):
         self.scene, self.config, self.deadline, self.timer = scene, config, deadline, timer
         self.world = CollisionWorld(scene)
-        self.checker = OperationChecker(self.world)
+        self.checker = OperationChecker(self.world,
+                                        config=OperationConfig(table_clearance_at_object_m=config.table_clearance_m))
         self.motion = MotionSteps(self.world, self.checker, timer, config.motion_time_limit_s)
         self.placements = PlacementStream(sampler, clouds_W, observed, timer, config.num_samples,
                                           config.threshold, seed)
@@ -565,12 +576,16 @@ def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed:
 
 
 def _attempts(config: PlannerConfig) -> list[PlannerConfig]:
-    """The configurations searched in turn while the streams run dry: `config`, then with picks as
-    far as `fallback_com_offset_m` from the centre of mass."""
+    """The configurations searched in turn while the streams run dry: `config`, then with the arm
+    as close to the table at grasps and placements as `fallback_table_clearance_m`, then also with
+    picks as far as `fallback_com_offset_m` from the centre of mass."""
+    out = [config]
+    if config.fallback_table_clearance_m is not None and config.table_clearance_m is None:
+        out.append(replace(out[-1], table_clearance_m=config.fallback_table_clearance_m))
     wider = config.fallback_com_offset_m
-    if wider is None or wider <= config.max_com_offset_m:
-        return [config]
-    return [config, replace(config, max_com_offset_m=wider)]
+    if wider is not None and wider > config.max_com_offset_m:
+        out.append(replace(out[-1], max_com_offset_m=wider))
+    return out
 
 
 def _graph(search: _Search) -> dict:

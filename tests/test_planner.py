@@ -167,6 +167,8 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
         assert 0.0 < reference["python"] < reference["total"]
         parts = reference["python"] + reference["numpy"] + reference["torch"]
         assert reference["total"] == pytest.approx(parts, abs=1e-3)
+    machine = result["machine"]  # and what it is: the CPU and the libraries' versions
+    assert machine["cores"] >= 1 and machine["cpu"] and machine["packages"]["numpy"] == np.__version__
     assert main([*args, "--planner", "no_such_setting=1"]) == 2
     assert main([*args, "--planner", "max_depth=deep"]) == 2
     captured = capsys.readouterr()
@@ -219,7 +221,7 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
 
     scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
     sampler = make_sampler("learned")
-    cloud = PlannerConfig(grasp_source="cloud")
+    cloud = PlannerConfig(grasp_source="cloud", fallback_table_clearance_m=None)
     dry = solve_regrasp(scene, sampler=sampler, time_limit=60, config=replace(cloud, fallback_com_offset_m=None))
     assert not dry.success and "ran dry" in dry.reason and dry.graph["searches"] == 1
     plan = solve_regrasp(scene, sampler=sampler, time_limit=60, config=cloud)
@@ -230,6 +232,35 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
     assert max(offsets) > PlannerConfig().max_com_offset_m
     with_model = solve_regrasp(scene, sampler=sampler, time_limit=60)
     assert with_model.success and with_model.graph["searches"] == 1, with_model.reason
+
+
+def test_dry_streams_search_again_with_the_fingers_nearer_the_table():
+    """bench_19: the spatula lies flat on the table, and its picks from there bring a finger within
+    the IK's 1 mm of the table top, so the first search has no edge from the start and runs dry. The
+    planner searches again with the arm allowed 0.1 mm from the table at the grasp and place
+    configurations (only there, and only from the table) and plans: pick, place in the bowl, pick
+    in the target grasp."""
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.collision import TABLE_BODY, CollisionWorld
+    from regrasp_tamp.operations import OperationChecker, OperationConfig, OperationFailure
+    from regrasp_tamp.planner import PlannerConfig
+
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_19.yaml")
+    plan = solve_regrasp(scene, time_limit=60)
+    assert plan.success, plan.reason
+    assert plan.graph["searches"] == 2
+    first = plan.steps[0]
+    assert first.kind == "pick" and first.object_name == scene.target_object
+    world = CollisionWorld(scene)
+    strict = OperationChecker(world).check_grasp(first.object_name, first.grasp, X_WO=first.X_WO)
+    assert strict.failure is OperationFailure.GRASP_IN_COLLISION and TABLE_BODY in strict.message
+    nearer = OperationConfig(table_clearance_at_object_m=PlannerConfig().fallback_table_clearance_m)
+    op = OperationChecker(world, config=nearer).check_grasp(first.object_name, first.grasp, X_WO=first.X_WO)
+    assert op.success, op.message
+    close = world.contacts(op.q_grasp, 0.001)
+    assert close and {c.other_body for c in close} == {TABLE_BODY}
+    assert min(c.distance_m for c in close) >= nearer.table_clearance_at_object_m - 1e-5
+    assert world.clearance_m(op.q_pregrasp) >= 0.001 - 1e-5 and world.clearance_m(op.q_lift) >= 0.001 - 1e-5
 
 
 def test_goals_on_supports_and_the_grasps_that_lead_to_them():
