@@ -42,7 +42,14 @@ from regrasp_tamp.perception import observe_scene
 from regrasp_tamp.plan import TABLE, Node, Placement, Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.stability_worker import start_worker
-from regrasp_tamp.streams import GraspStream, PlacementStream, StageTimer, free_table_spots, table_patch
+from regrasp_tamp.streams import (
+    GraspStream,
+    PlacementStream,
+    StageTimer,
+    distinct_placements,
+    free_table_spots,
+    table_patch,
+)
 from regrasp_tamp.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 
 SCREEN_CHUNK = 8  # grasps screened together at a placement (`usable_picks`): most calls stop within a few
@@ -72,7 +79,8 @@ class PlannerConfig:
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
     resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (see `views`)
-    turn_faces: int = 8  # resting faces of an object's hull in its `TurnGraph`
+    turn_faces: int = 10  # resting faces of an object's hull in its `TurnGraph`, at least this probable:
+    turn_face_probability: float = 0.001  # (a screwdriver lands on its end, the face linking its sides, in 1 of 120)
     turn_views: int = 2  # faces on the way to the goal shown to the sampler (see `views`)
     turn_grasps: int = 16  # the target's picks: beyond the best `grasps_per_edge`, this many that turn it
     turn_yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
@@ -175,12 +183,13 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         """Distinct sampled placements of `mover` (shown at X_view) on `support`. The table is flat:
         a table spot's placements are those on one patch, shifted to the spot."""
         if not support.startswith(TABLE):
-            return _distinct(self.placements.placements(mover, X_view, support, cloud_or_xy),
-                             self.config.distinct_proposals)
+            return distinct_placements(self.placements.placements(mover, X_view, support, cloud_or_xy),
+                                       self.config.distinct_proposals)
         centre = np.asarray(self.config.table_spots_xy[0], float)
         patch = table_patch(centre, float(self.scene.X_WT[2, 3]))
         out = []
-        for p in _distinct(self.placements.placements(mover, X_view, TABLE, patch), self.config.distinct_proposals):
+        proposed = self.placements.placements(mover, X_view, TABLE, patch)
+        for p in distinct_placements(proposed, self.config.distinct_proposals):
             X = p.X_WO.copy()
             X[:2, 3] += np.asarray(cloud_or_xy) - centre
             out.append(Placement(mover, support, X, p.score))
@@ -218,6 +227,8 @@ class _Search(PhysicsCertification, TurnOverSteering, GoalSteering):
         if time.perf_counter() > self.deadline:
             return
         sampled = [p for X_view in views for p in self.sampled(mover, X_view, support, cloud_or_xy)]
+        if support.startswith(TABLE):
+            sampled += self.face_placements(node, mover, support, cloud_or_xy, sampled)
         if node.held == mover and not support.startswith(TABLE) and self.steers_to_supports():
             sampled += self.seeded(node, mover, node.held_grasp, [X[:3, :3] for X in views[1:]], support, cloud_or_xy,
                                    placing=True)
@@ -495,27 +506,10 @@ def _take_turns(generators: list[Iterator[Node]]) -> Iterator[Node]:
                 yield item
 
 
-def _distinct(placements: list[Placement], limit: int, min_shift_m: float = 0.01,
-              min_turn_rad: float = 0.2) -> list[Placement]:
-    """Up to `limit` placements, best first, each farther than the thresholds from those kept."""
-    kept: list[Placement] = []
-    for p in placements:
-        if len(kept) >= limit:
-            break
-        if all(np.linalg.norm(p.X_WO[:3, 3] - k.X_WO[:3, 3]) > min_shift_m
-               or _angle(p.X_WO[:3, :3], k.X_WO[:3, :3]) > min_turn_rad for k in kept):
-            kept.append(p)
-    return kept
-
-
 def _with_rotation(X: np.ndarray, R: np.ndarray) -> np.ndarray:
     out = X.copy()
     out[:3, :3] = R
     return out
-
-
-def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
-    return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
 
 
 def solve_regrasp(scene: Scene, *, sampler=None, time_limit: float = 60.0, seed: int = 0,

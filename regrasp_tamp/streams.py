@@ -155,4 +155,22 @@ def free_table_spots(poses: dict[str, np.ndarray], extents: dict[str, float], ca
     return free
 
 
-__all__ = ["TABLE", "GraspStream", "PlacementStream", "StageTimer", "free_table_spots", "moved_cloud", "table_patch"]
+def distinct_placements(placements: list[Placement], limit: int, min_shift_m: float = 0.01,
+                        min_turn_rad: float = 0.2) -> list[Placement]:
+    """Up to `limit` placements, best first, each farther than the thresholds from those kept."""
+    kept: list[Placement] = []
+    for p in placements:
+        if len(kept) >= limit:
+            break
+        if all(np.linalg.norm(p.X_WO[:3, 3] - k.X_WO[:3, 3]) > min_shift_m
+               or _angle_between(p.X_WO[:3, :3], k.X_WO[:3, :3]) > min_turn_rad for k in kept):
+            kept.append(p)
+    return kept
+
+
+def _angle_between(R_a: np.ndarray, R_b: np.ndarray) -> float:
+    return float(np.arccos(np.clip((np.trace(R_a.T @ R_b) - 1.0) / 2.0, -1.0, 1.0)))
+
+
+__all__ = ["TABLE", "GraspStream", "PlacementStream", "StageTimer", "distinct_placements", "free_table_spots",
+           "moved_cloud", "table_patch"]

@@ -3,12 +3,13 @@
 A top-down pick-and-place turns the object with the hand, so it changes the object's resting
 face only between faces where one grasp approaches from above in both (the classic regrasp graph
 of placements and grasps, Tournassoud, Lozano-Perez and Mazer 1987). The faces are those of the
-object's model (the one the collision checker uses); the placements themselves still come from
-the sampler and the partial clouds. The planner (`TurnOverSteering`) uses this graph to choose
-the orientations it shows the placement sampler, to rank placements and to estimate how many
-placements a node still needs; IK, collisions and physics still decide every real edge. Also the two turns
-the planner shows the sampler: about the vertical (`yaw_turns`) and to a grasp from above
-(`approach_down`).
+object's model (the one the collision checker uses); the placements themselves come from the
+sampler and the partial clouds, and, on a face one placement nearer the goal that the sampler
+does not propose (a screwdriver standing on its end), from the face itself. The planner
+(`TurnOverSteering`) uses this graph to choose the orientations it shows the placement sampler,
+to rank placements and to estimate how many placements a node still needs; IK, collisions and
+physics still decide every real edge. Also the two turns the planner shows the sampler: about the
+vertical (`yaw_turns`) and to a grasp from above (`approach_down`).
 """
 
 from __future__ import annotations
@@ -131,7 +132,8 @@ class TurnOverSteering:
             X_WP = np.eye(4)
             X_WP[:3, 3] = [xy[0], xy[1], float(self.scene.X_WT[2, 3])]
             points_O = np.asarray(get_asset(self.assets[name]).mesh.vertices)
-            faces = [X_WP @ X_PO for X_PO in resting_faces(points_O, self.config.turn_faces)]
+            X_POs = resting_faces(points_O, self.config.turn_faces, self.config.turn_face_probability)
+            faces = [X_WP @ X_PO for X_PO in X_POs]
             grasps = self.near_com_grasps(name)
             with self.timer.time("grasps"):
                 self.set_world(root, hand_empty=True)
@@ -199,6 +201,26 @@ class TurnOverSteering:
         if mover == self.target:
             self._needed[node.id] = graph.placements_needed(False, reachable)
         return graph.next_faces(reachable, self.config.turn_views)
+
+    def face_placements(self, node: Node, mover: str, support: str, xy: np.ndarray,
+                        sampled: list[Placement]) -> list[Placement]:
+        """The mover resting on each of its `next_faces` at the table spot `xy` (its centre of mass
+        above it), where none of the sampler's placements `sampled` rests on that face: samplers
+        keep to the faces they learned (a screwdriver on its sides, never on its end), yet on the
+        flat table the model's face is a resting pose (physics still certifies it). Score 0: not
+        judged by the sampler. Only while `turning`, for a mover a grasp constrains."""
+        if not (self.turning and self.constraining_grasps(node, mover)):
+            return []
+        proposed = {self.resting_face(mover, p.X_WO) for p in sampled}
+        p_OScm = get_asset(self.assets[mover]).p_OScm
+        out = []
+        for k in self.next_faces(node, mover):
+            if k in proposed:
+                continue
+            X_WO = self._faces[mover][k].copy()
+            X_WO[:2, 3] += np.asarray(xy) - (X_WO[:3, :3] @ p_OScm + X_WO[:3, 3])[:2]
+            out.append(Placement(mover, support, X_WO, 0.0))
+        return out
 
     def placements_needed(self, node: Node) -> float:
         """Estimated placements of the target still needed before the target grasp (`TurnGraph`),

@@ -265,3 +265,37 @@ def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candi
     assert axes == [0, 1, 2, 3]
     assert not search.recovers(root, resting, all_tilts=True) and search.recovers(root, resting)
     assert axes == [0, 1, 2, 3]
+
+
+def test_a_screwdriver_stands_on_its_end_to_roll_onto_another_side():
+    """bench_22: the held screwdriver's octagonal handle must roll 135 deg, from one side to
+    another, and no grasp near its centre of mass passes on two of its sides: standing it on its
+    end links them all. The sampler proposes no such pose, so the face itself is offered at a
+    table spot, where physics certifies it."""
+    from regrasp_tamp.assets.library import get_asset
+    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.placement import make_sampler
+    from regrasp_tamp.plan import TABLE
+
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_22.yaml", make_sampler("learned"))
+    target = scene.target_object
+    graph = search.turn_graph(target)
+    faces = search._faces[target]
+    ends = [k for k, X_WO in enumerate(faces) if abs(X_WO[2, 0]) > 0.99]  # the handle's axis x_O vertical
+    assert len(ends) == 1
+    end, sides = ends[0], [k for k in range(len(faces)) if k != ends[0]]
+    assert search.turning and graph.linked[end, sides].all()
+    assert not (graph.linked[np.ix_(sides, sides)] & ~np.eye(len(sides), dtype=bool)).any()
+    # The held grasp puts it down on a side two placements from a goal face: the end is next.
+    node = next(search.children(root, target_only=True))
+    assert graph.to_goal[search.resting_face(target, node.poses[target])] == 2
+    assert search.next_faces(node, target) == [end]
+    xy = np.array(search.config.table_spots_xy[1])
+    offered = search.face_placements(node, target, f"{TABLE}@1", xy, [])
+    assert [search.resting_face(target, p.X_WO) for p in offered] == [end]
+    X_WO, asset = offered[0].X_WO, get_asset(scene.object(target).asset)
+    vertices_W = np.asarray(asset.mesh.vertices) @ X_WO[:3, :3].T + X_WO[:3, 3]
+    assert abs(vertices_W[:, 2].min() - scene.X_WT[2, 3]) < 1e-6  # on the table top, its centre of mass over the spot
+    np.testing.assert_allclose((X_WO[:3, :3] @ asset.p_OScm + X_WO[:3, 3])[:2], xy, atol=1e-9)
+    assert search.certified(node, offered[0]) is not None
+    assert search.face_placements(node, target, f"{TABLE}@1", xy, offered) == []  # proposed already
