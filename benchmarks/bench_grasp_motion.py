@@ -31,15 +31,15 @@ import numpy as np
 import trimesh
 
 from regrasp_tamp.assets import asset_library, get_asset
-from regrasp_tamp.collision import CollisionWorld, HeldObject
-from regrasp_tamp.grasp_synthesis import is_force_closure, synthesize_grasps
-from regrasp_tamp.kinematics import PLANNING_Q_LOWER, PLANNING_Q_UPPER, ArmIK, pose_error
-from regrasp_tamp.motion import MotionConfig, plan_motion
-from regrasp_tamp.operations import OperationChecker
+from regrasp_tamp.manip.collision import CollisionWorld, HeldObject
+from regrasp_tamp.manip.grasp_synthesis import is_force_closure, synthesize_grasps
+from regrasp_tamp.manip.kinematics import PLANNING_Q_LOWER, PLANNING_Q_UPPER, ArmIK, pose_error
+from regrasp_tamp.manip.motion import MotionConfig, plan_motion
+from regrasp_tamp.manip.operations import OperationChecker
 from regrasp_tamp.paths import SCENES_DIR
-from regrasp_tamp.perception import PerceptionConfig, observe_objects
 from regrasp_tamp.scene import Grasp, Scene, SceneObject, default_cameras
-from regrasp_tamp.station import build_station
+from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects
+from regrasp_tamp.sim.station import build_station
 
 CATEGORIES = ("spoon", "fork", "knife", "hammer", "wrench", "spatula", "corkscrew", "screwdriver")
 

@@ -20,9 +20,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from regrasp_tamp.learning.placement_eval import evaluate_placement  # noqa: E402
 from regrasp_tamp.placement.sampler import MODELS_DIR  # noqa: E402
 from regrasp_tamp.placement.train import TrainConfig, classifier_loss_weights, train  # noqa: E402
-from regrasp_tamp.placement_eval import evaluate_placement  # noqa: E402
 
 VARIANTS = ("stable", "stable+contact", "stable+contact+offset", "all")
 

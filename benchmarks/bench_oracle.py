@@ -21,9 +21,9 @@ from tqdm import tqdm
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from regrasp_tamp.assets import asset_library, get_asset  # noqa: E402
-from regrasp_tamp.datagen import DatagenConfig, perturb_pose, random_start_pose  # noqa: E402
-from regrasp_tamp.stability import BulletOracle  # noqa: E402
-from regrasp_tamp.stability_drake import DrakeOracle  # noqa: E402
+from regrasp_tamp.learning.datagen import DatagenConfig, perturb_pose, random_start_pose  # noqa: E402
+from regrasp_tamp.physics.bullet import BulletOracle  # noqa: E402
+from regrasp_tamp.physics.drake import DrakeOracle  # noqa: E402
 
 
 def sample_poses(n: int, seed: int, bullet: BulletOracle) -> list[tuple[str, str, np.ndarray]]:

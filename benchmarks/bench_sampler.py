@@ -18,9 +18,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from regrasp_tamp.learning.placement_eval import observe_pair  # noqa: E402
 from regrasp_tamp.placement import CEMConfig, PlacementSampler  # noqa: E402
 from regrasp_tamp.placement.data import GROUND, PlacementDataset  # noqa: E402
-from regrasp_tamp.placement_eval import observe_pair  # noqa: E402
 
 
 def dataset_clouds(data: str, num_pairs: int) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -36,8 +36,8 @@ def dataset_clouds(data: str, num_pairs: int) -> list[tuple[np.ndarray, np.ndarr
 
 def scene_clouds() -> list[tuple[np.ndarray, np.ndarray]]:
     """Two (object, support) cloud pairs from each sixth regrasp benchmark scene's cameras."""
-    from regrasp_tamp.benchmark import benchmark_scenes
-    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.bench.benchmark import benchmark_scenes
+    from regrasp_tamp.sim.perception import observe_scene
 
     out = []
     for scene in benchmark_scenes(30)[::6]:

@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from regrasp_tamp.benchmark import benchmark_scenes
-from regrasp_tamp.collision import PARKED_P_WO, CollisionWorld
-from regrasp_tamp.operations import OperationChecker
+from regrasp_tamp.bench.benchmark import benchmark_scenes
+from regrasp_tamp.manip.collision import PARKED_P_WO, CollisionWorld
+from regrasp_tamp.manip.operations import OperationChecker
 from regrasp_tamp.placement.data import GROUND, SOURCES, PlacementDataset, pair_key
 from regrasp_tamp.placement.geometry import translation, yaw_matrix
 

@@ -24,10 +24,10 @@ from tqdm import tqdm
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from regrasp_tamp.assets.library import get_asset  # noqa: E402
+from regrasp_tamp.learning.placement_eval import category_pair, diversity, observe_pair  # noqa: E402
+from regrasp_tamp.physics.bullet import BulletOracle  # noqa: E402
 from regrasp_tamp.placement import PlacementSampler  # noqa: E402
 from regrasp_tamp.placement.data import GROUND, PlacementDataset  # noqa: E402
-from regrasp_tamp.placement_eval import category_pair, diversity, observe_pair  # noqa: E402
-from regrasp_tamp.stability import BulletOracle  # noqa: E402
 
 
 def pair_row(sampler, dataset, oracle, object_name: str, support_name: str, seed: int = 0) -> dict:

@@ -3,7 +3,7 @@
 The planner certifies every placement with the dataset's PyBullet protocol (`certification`).
 For each benchmark scene (the first N), this plans with the learned sampler, checks every
 placement of the plan with the same protocol in Drake (`DrakeOracle`: released 1 cm above the
-planned pose), compares Drake's rest pose with the planned one (`PlannerConfig.drake_agreement`),
+planned pose), compares Drake's rest pose with the planned one (`CertificationConfig.drake_agreement`),
 then executes the plan open loop and records how far each placement really went off plan. So it
 says how often the two engines disagree on the placements that matter, and whether Drake's
 verdict foretells the executed drift.
@@ -20,19 +20,19 @@ import numpy as np
 from tqdm import tqdm
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.benchmark import benchmark_scenes
-from regrasp_tamp.execution import ExecutionConfig, execute
+from regrasp_tamp.bench.benchmark import benchmark_scenes
+from regrasp_tamp.execution.open_loop import ExecutionConfig, execute
+from regrasp_tamp.physics.drake import drake_oracle
+from regrasp_tamp.physics.protocol import pose_change
 from regrasp_tamp.placement import make_sampler
 from regrasp_tamp.planner import PlannerConfig, solve_regrasp
-from regrasp_tamp.stability import pose_change
-from regrasp_tamp.stability_drake import drake_oracle
 
 
 def placement_rows(scene, plan) -> list[dict]:
     """One row per place step of `plan`: Drake's verdict on its placement and the rest pose's shift."""
     assets = {o.name: o.asset for o in scene.objects}
     poses = {o.name: o.X_WO for o in scene.objects}
-    tol_m, tol_deg = PlannerConfig().drake_agreement
+    tol_m, tol_deg = PlannerConfig().certification.drake_agreement
     rows = []
     for index, step in enumerate(plan.steps, start=1):
         if step.kind != "place":

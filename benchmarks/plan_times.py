@@ -18,7 +18,7 @@ import json
 import time
 
 import regrasp_tamp
-from regrasp_tamp.benchmark import benchmark_scenes
+from regrasp_tamp.bench.benchmark import benchmark_scenes
 from regrasp_tamp.placement import make_sampler
 from regrasp_tamp.planner import solve_regrasp
 

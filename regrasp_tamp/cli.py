@@ -12,7 +12,8 @@ from regrasp_tamp.paths import SCENES_DIR
 DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
 
 
-PLANNER_HELP = "set a PlannerConfig field (repeatable), e.g. --planner recovery_tilt_deg=5"
+PLANNER_HELP = ("set a PlannerConfig field, SECTION.FIELD=VALUE (repeatable), e.g. --planner "
+                "certification.recovery_tilt_deg=5")
 THREADS_HELP = "torch threads of the learned sampler (default 1; 2: faster on an idle 2-core machine, plans may differ)"
 
 
@@ -63,10 +64,10 @@ def scene_summary(station) -> dict:
 
 
 def cmd_scene(args) -> int:
-    from regrasp_tamp.perception import observe_objects
     from regrasp_tamp.scene import Scene
-    from regrasp_tamp.station import build_station
-    from regrasp_tamp.visualization import export_html, show_point_clouds, start_meshcat
+    from regrasp_tamp.sim.perception import observe_objects
+    from regrasp_tamp.sim.station import build_station
+    from regrasp_tamp.sim.visualization import export_html, show_point_clouds, start_meshcat
 
     scene = Scene.from_yaml(args.scene)
     meshcat = start_meshcat(args.port) if args.html or args.port else None
@@ -97,13 +98,13 @@ def cmd_demo(args) -> int:
 
     When the chosen sampler finds no plan in time, the heuristic baseline is tried, and the output says so.
     """
-    from regrasp_tamp.perception import observe_objects
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig, solve_regrasp
-    from regrasp_tamp.playback import record_plan
     from regrasp_tamp.scene import Scene
-    from regrasp_tamp.station import build_station
-    from regrasp_tamp.visualization import export_html, show_candidate_placements, show_point_clouds, start_meshcat
+    from regrasp_tamp.sim.perception import observe_objects
+    from regrasp_tamp.sim.playback import record_plan
+    from regrasp_tamp.sim.station import build_station
+    from regrasp_tamp.sim.visualization import export_html, show_candidate_placements, show_point_clouds, start_meshcat
 
     scene = Scene.from_yaml(args.scene)
     print(f"[1/5] scene '{scene.name}' ({args.scene}): target {scene.target_object}")
@@ -117,7 +118,7 @@ def cmd_demo(args) -> int:
     show_point_clouds(meshcat, clouds)
     sampler = make_sampler(args.sampler, threads=args.threads)
     target_cloud = clouds[scene.target_object]
-    threshold = PlannerConfig().threshold
+    threshold = PlannerConfig().placements.threshold
     for support, cloud in clouds.items():
         if support != scene.target_object and len(cloud) >= 64 and len(target_cloud) >= 32:
             out = sampler.sample(target_cloud, cloud, num_samples=32, threshold=0.0, seed=args.seed)
@@ -140,13 +141,13 @@ def cmd_demo(args) -> int:
         return 1
     plan.to_json(Path(args.html).with_suffix(".plan.json"))
     if args.execute and args.open_loop:
-        from regrasp_tamp.execution import execute
+        from regrasp_tamp.execution.open_loop import execute
 
         print("[4/5] executing the plan in Drake's physics simulation (open loop)")
         execution = execute(plan, scene, seed=args.seed)
         print(f"      {'success' if execution.success else 'failure'}: {execution.reason}")
     elif args.execute:
-        from regrasp_tamp.closed_loop import execute_closed_loop
+        from regrasp_tamp.execution.closed_loop import execute_closed_loop
 
         print("[4/5] executing the plan in Drake's physics simulation, closed loop (the next pick or place re-aimed, "
               "or a re-plan, after a step that drifts)")
@@ -175,7 +176,7 @@ def cmd_datagen(args) -> int:
         raise ValueError("--out DIR is required to generate (or --stats DIR to summarise)")
     import time
 
-    from regrasp_tamp.datagen import generate_dataset
+    from regrasp_tamp.learning.datagen import generate_dataset
 
     start = time.time()
     dataset = generate_dataset(args.split, args.out, workers=args.workers, limit=args.limit, seed=args.seed,
@@ -205,7 +206,8 @@ def _parse_pose_arg(text: str):
 def cmd_check_placement(args) -> int:
     import numpy as np
 
-    from regrasp_tamp.stability import Dynamics, check_placement
+    from regrasp_tamp.physics.oracle import check_placement
+    from regrasp_tamp.physics.protocol import Dynamics
 
     dynamics = Dynamics.randomised(np.random.default_rng(args.randomise)) if args.randomise is not None \
         else Dynamics()
@@ -240,7 +242,7 @@ def cmd_train(args) -> int:
 
 
 def cmd_mine(args) -> int:
-    from regrasp_tamp.hard_examples import MiningConfig, mine_dataset
+    from regrasp_tamp.learning.hard_examples import MiningConfig, mine_dataset
 
     totals = mine_dataset(args.data, args.out, models_dir=args.models, workers=args.workers, limit=args.limit,
                           config=MiningConfig(rounds=args.rounds, input_turns=args.input_turns,
@@ -249,29 +251,11 @@ def cmd_mine(args) -> int:
     return 0
 
 
-def _planner_config(args, **chosen):
-    """PlannerConfig from the flags in `chosen` and the `--planner KEY=VALUE` overrides (YAML values)."""
-    import dataclasses
-
-    import yaml
-
+def _planner_config(args, *overrides: str):
+    """PlannerConfig from the flags' `overrides` ("SECTION.FIELD=VALUE") and then `--planner`'s."""
     from regrasp_tamp.planner import PlannerConfig
 
-    defaults = {f.name: f.default for f in dataclasses.fields(PlannerConfig)}
-    for item in args.planner or []:
-        key, sep, text = item.partition("=")
-        if not sep or key not in defaults:
-            raise ValueError(f"--planner {item!r}: expected KEY=VALUE with KEY one of {sorted(defaults)}")
-        value = yaml.safe_load(text)
-        kind = type(defaults[key])
-        if isinstance(defaults[key], tuple) and isinstance(value, list):
-            value = tuple(tuple(v) if isinstance(v, list) else v for v in value)
-        elif kind is float and isinstance(value, int) and not isinstance(value, bool):
-            value = float(value)
-        if not isinstance(value, kind):
-            raise ValueError(f"--planner {item!r}: {key} must be of type {kind.__name__}, not {text!r}")
-        chosen[key] = value
-    return PlannerConfig(**chosen)
+    return PlannerConfig().with_overrides([*overrides, *(args.planner or [])])
 
 
 def cmd_solve(args) -> int:
@@ -281,7 +265,8 @@ def cmd_solve(args) -> int:
 
     scene = Scene.from_yaml(args.scene)
     sampler = make_sampler(args.sampler, threads=args.threads)
-    config = _planner_config(args, search=args.search, drake_check_plans=args.drake_check)
+    config = _planner_config(args, f"search.algorithm={args.search}",
+                             f"certification.drake_check_plans={str(args.drake_check).lower()}")
     plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
     for line in plan.summary_lines():
         print(line)
@@ -292,12 +277,12 @@ def cmd_solve(args) -> int:
         return 1
     meshcat = None
     if args.html:
-        from regrasp_tamp.visualization import start_meshcat
+        from regrasp_tamp.sim.visualization import start_meshcat
 
         meshcat = start_meshcat(args.port)
     executed = True
     if args.closed_loop:
-        from regrasp_tamp.closed_loop import execute_closed_loop
+        from regrasp_tamp.execution.closed_loop import execute_closed_loop
 
         looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed,
                                      planner=config)
@@ -305,18 +290,18 @@ def cmd_solve(args) -> int:
             print(line)
         executed = looped.success
     if args.execute:
-        from regrasp_tamp.execution import execute
+        from regrasp_tamp.execution.open_loop import execute
 
         execution = execute(plan, scene, meshcat=meshcat, seed=args.seed)
         for line in execution.summary_lines():
             print(line)
         executed = executed and execution.success
     elif meshcat is not None:
-        from regrasp_tamp.playback import record_plan
+        from regrasp_tamp.sim.playback import record_plan
 
         record_plan(plan, scene, meshcat)
     if meshcat is not None:
-        from regrasp_tamp.visualization import export_html
+        from regrasp_tamp.sim.visualization import export_html
 
         what = "the simulated execution" if args.execute else "the plan"
         print(f"wrote {export_html(meshcat, args.html)} (replay of {what})", file=sys.stderr)
@@ -324,14 +309,14 @@ def cmd_solve(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    from regrasp_tamp.benchmark import run_regrasp_benchmark
+    from regrasp_tamp.bench.benchmark import run_regrasp_benchmark
     from regrasp_tamp.placement import SAMPLERS
 
     methods = tuple(m.strip() for m in args.methods.split(","))
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
-    planner = _planner_config(args, drake_check_plans=args.drake_check)
+    planner = _planner_config(args, f"certification.drake_check_plans={str(args.drake_check).lower()}")
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
                                    closed_loop=args.closed_loop, planner=planner, models_dir=args.models,
                                    threads=args.threads)
@@ -350,7 +335,7 @@ def cmd_bench(args) -> int:
 
 
 def cmd_eval(args) -> int:
-    from regrasp_tamp.placement_eval import evaluate_placement
+    from regrasp_tamp.learning.placement_eval import evaluate_placement
 
     methods = [m.strip() for m in args.methods.split(",")]
     result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
@@ -372,13 +357,13 @@ def cmd_grasps(args) -> int:
     import numpy as np
     from pydrake.geometry import Rgba
 
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.grasp_synthesis import GraspSynthesisConfig, synthesize_grasps
-    from regrasp_tamp.operations import OperationChecker
-    from regrasp_tamp.perception import PerceptionConfig, observe_objects
+    from regrasp_tamp.manip.collision import CollisionWorld
+    from regrasp_tamp.manip.grasp_synthesis import GraspSynthesisConfig, synthesize_grasps
+    from regrasp_tamp.manip.operations import OperationChecker
     from regrasp_tamp.scene import Scene, default_cameras
-    from regrasp_tamp.station import build_station
-    from regrasp_tamp.visualization import export_html, show_gripper, show_point_cloud, start_meshcat
+    from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects
+    from regrasp_tamp.sim.station import build_station
+    from regrasp_tamp.sim.visualization import export_html, show_gripper, show_point_cloud, start_meshcat
 
     scene = Scene.from_yaml(args.scene)
     names = [o.name for o in scene.objects]

@@ -13,15 +13,35 @@ import numpy as np
 
 from regrasp_tamp.scene import Grasp
 
-TABLE = "table"
+TABLE = "table"  # the name of the table as a support
+
+
+@dataclass(frozen=True)
+class Support:
+    """What a placement rests on: an object of the scene (`name`), or the table (`name == TABLE`),
+    optionally at one of the planner's table spots (`spot`, an index into its table spots)."""
+
+    name: str
+    spot: int | None = None
+
+    @staticmethod
+    def table(spot: int | None = None) -> Support:
+        return Support(TABLE, spot)
+
+    @property
+    def is_table(self) -> bool:
+        return self.name == TABLE
+
+    def __str__(self) -> str:
+        return self.name if self.spot is None else f"{self.name}@{self.spot}"
 
 
 @dataclass(frozen=True, eq=False)
 class Placement:
-    """A stable pose X_WO of `object_name` on `support` (an object's name or "table")."""
+    """A stable pose X_WO of `object_name` on `support`."""
 
     object_name: str
-    support: str
+    support: Support
     X_WO: np.ndarray = field(repr=False)
     score: float
 

@@ -38,7 +38,7 @@ def physics_worker():
     """The planner's second physics process (`stability_worker`), ready for requests."""
     import time
 
-    from regrasp_tamp import stability_worker
+    from regrasp_tamp.physics import worker as stability_worker
 
     worker = stability_worker._worker()
     if worker is None:

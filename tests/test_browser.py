@@ -20,8 +20,8 @@ from pydrake.geometry import Meshcat
 from regrasp_tamp.cli import main as regrasp
 from regrasp_tamp.paths import SCENES_DIR
 from regrasp_tamp.scene import Scene
-from regrasp_tamp.station import StationConfig, build_station
-from regrasp_tamp.visualization import export_html, start_meshcat
+from regrasp_tamp.sim.station import StationConfig, build_station
+from regrasp_tamp.sim.visualization import export_html, start_meshcat
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 pytestmark = pytest.mark.skipif(
@@ -121,7 +121,7 @@ def test_checks_reject_blank_empty_and_robotless_pages(shots):
 
 
 def test_step_label_panel_is_drawn(shots, tmp_path):
-    from regrasp_tamp.visualization import show_step_label
+    from regrasp_tamp.sim.visualization import show_step_label
 
     meshcat = start_meshcat(None)
     show_step_label(meshcat, "2/5 place spoon on mug", tmp_path / "labels")

@@ -1,11 +1,11 @@
-"""Settling placements into contact (regrasp_tamp.contact)."""
+"""Settling placements into contact (regrasp_tamp.manip.contact)."""
 
 import numpy as np
 import pytest
 import trimesh
 
 from regrasp_tamp.assets.library import asset_library, get_asset
-from regrasp_tamp.contact import Polytope, ray_hits, settle, vertical_clearance
+from regrasp_tamp.manip.contact import Polytope, ray_hits, settle, vertical_clearance
 
 
 def _first(prefix: str) -> str:
@@ -62,7 +62,7 @@ def test_settle_refuses_long_drops_and_empty_space():
 def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
     """`vertical_clearance` casts every (vertex, nearby part) pair in one pass; the same gap and depth
     come from `ray_hits` of every vertex through every part, one part at a time."""
-    from regrasp_tamp.contact import asset_polytopes
+    from regrasp_tamp.manip.contact import asset_polytopes
 
     spoon, bowl = _first("spoon"), _first("bowl")
     X_WB = _at(0.0)
@@ -95,7 +95,7 @@ def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
 def test_settling_many_poses_in_one_pass_gives_each_ones_own_settle():
     """`settle_all` casts the poses together (in chunks); each result is `settle` of that pose alone,
     bit for bit, the poses it cannot settle (None) included."""
-    from regrasp_tamp.contact import settle_all
+    from regrasp_tamp.manip.contact import settle_all
 
     spoon, bowl = _first("spoon"), _first("bowl")
     others = [(bowl, _at(0.0))]

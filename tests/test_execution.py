@@ -1,4 +1,4 @@
-"""Simulated execution (`regrasp_tamp.execution`): real plans run on the Drake station, held by friction.
+"""Simulated execution (`regrasp_tamp.execution.open_loop`): real plans run on the Drake station, held by friction.
 
 Two real plans: the teaser's (learned sampler) and a one-step pick of a spoon resting with its
 handle over the edge of a box (a pose it really rests in: taken from a Drake settle of the scene).
@@ -11,12 +11,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from regrasp_tamp.execution import Execution, ExecutionConfig, GripperController, execute
+from regrasp_tamp.execution.open_loop import Execution, ExecutionConfig, GripperController, execute
 from regrasp_tamp.placement import HeuristicSampler
 from regrasp_tamp.plan import Plan, Trajectory
 from regrasp_tamp.planner import solve_regrasp
 from regrasp_tamp.scene import Scene, SceneObject
-from regrasp_tamp.visualization import export_html
+from regrasp_tamp.sim.visualization import export_html
 
 # spoon_05 at rest on box_01, tipped 10 deg onto the box's edge, its handle over the edge.
 BOX_SCENE = {
@@ -99,7 +99,7 @@ def test_spoon_dropped_when_the_hand_opens_during_transfer(teaser):
 
 
 def test_a_failing_simulation_is_a_failed_execution_with_its_reason(teaser, monkeypatch):
-    import regrasp_tamp.execution as execution_module
+    import regrasp_tamp.execution.open_loop as execution_module
 
     def diverge(*args, **kwargs):
         raise RuntimeError("SceneGraph encountered a non-finite value\non a pose input port")
@@ -155,8 +155,8 @@ def test_pick_without_closing_fails_naming_the_object(box_pick):
 
 
 def test_drift_stops_the_run_and_the_state_becomes_a_scene(teaser):
-    from regrasp_tamp.closed_loop import execute_closed_loop, scene_at_state
-    from regrasp_tamp.execution import ExecutionConfig
+    from regrasp_tamp.execution.closed_loop import execute_closed_loop, scene_at_state
+    from regrasp_tamp.execution.open_loop import ExecutionConfig
 
     scene, plan = teaser
     # A placement tolerance of zero: every placement is "off plan", so the run stops after step 1.
@@ -188,10 +188,10 @@ def test_a_dwell_after_a_place_holds_the_arm_still_and_measures_the_placement_af
 
 
 def test_a_reaimed_pick_starts_where_the_arm_is_grasps_the_real_pose_and_rejoins_the_plan(teaser):
-    from regrasp_tamp.closed_loop import reaimed
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.execution import still_configuration
-    from regrasp_tamp.grasping import X_OG_from_grasp
+    from regrasp_tamp.execution.closed_loop import reaimed
+    from regrasp_tamp.execution.open_loop import still_configuration
+    from regrasp_tamp.gripper import X_OG_from_grasp
+    from regrasp_tamp.manip.collision import CollisionWorld
 
     scene, plan = teaser
     # The state after the first step (the spoon put down) had it come to rest 2 mm off along x_W.
@@ -226,10 +226,10 @@ def test_a_reaimed_pick_starts_where_the_arm_is_grasps_the_real_pose_and_rejoins
 
 
 def test_a_place_reaimed_for_the_grasp_really_held_puts_the_object_where_planned(teaser):
-    from regrasp_tamp.closed_loop import reaimed_place
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.execution import still_configuration
-    from regrasp_tamp.grasping import X_OG_from_grasp, grasp_from_X_OG
+    from regrasp_tamp.execution.closed_loop import reaimed_place
+    from regrasp_tamp.execution.open_loop import still_configuration
+    from regrasp_tamp.gripper import X_OG_from_grasp, grasp_from_X_OG
+    from regrasp_tamp.manip.collision import CollisionWorld
 
     scene, plan = teaser
     place, pick = plan.steps[:2]
@@ -258,7 +258,7 @@ def test_a_place_reaimed_for_the_grasp_really_held_puts_the_object_where_planned
 
 
 def test_a_pick_that_leaves_its_object_off_the_planned_grasp_stops_the_run_with_the_grasp_held(box_pick):
-    from regrasp_tamp.closed_loop import scene_at_state
+    from regrasp_tamp.execution.closed_loop import scene_at_state
 
     scene, plan = box_pick
     pick = plan.steps[0]

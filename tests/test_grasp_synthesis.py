@@ -8,8 +8,9 @@ import pytest
 import trimesh
 
 from regrasp_tamp.assets import get_asset
-from regrasp_tamp.collision import CollisionWorld
-from regrasp_tamp.grasp_synthesis import (
+from regrasp_tamp.gripper import X_OG_from_grasp, X_OGs_from_grasps, closes_on, closes_on_each
+from regrasp_tamp.manip.collision import CollisionWorld
+from regrasp_tamp.manip.grasp_synthesis import (
     GraspSynthesisConfig,
     GripperGeometry,
     approach_directions,
@@ -18,12 +19,11 @@ from regrasp_tamp.grasp_synthesis import (
     pad_coverage,
     synthesize_grasps,
 )
-from regrasp_tamp.grasping import X_OG_from_grasp, X_OGs_from_grasps, closes_on, closes_on_each
-from regrasp_tamp.operations import OperationChecker, OperationFailure
+from regrasp_tamp.manip.operations import OperationChecker, OperationFailure
 from regrasp_tamp.paths import SDF_DIR
-from regrasp_tamp.perception import PerceptionConfig, observe_objects
 from regrasp_tamp.scene import Grasp, Scene, default_cameras
-from regrasp_tamp.station import build_station
+from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects
+from regrasp_tamp.sim.station import build_station
 
 SPOON = "spoon_05"
 
@@ -304,9 +304,9 @@ def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
     its edge, needs such a grasp), and their fingers close on it."""
     from scipy.spatial import cKDTree
 
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.perception import observe_scene
-    from regrasp_tamp.streams import GraspStream, StageTimer
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.planner.streams import GraspStream, StageTimer
+    from regrasp_tamp.sim.perception import observe_scene
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_08.yaml")
     observed, clouds = observe_scene(scene)

@@ -5,13 +5,13 @@ import pytest
 import torch
 
 from regrasp_tamp.assets import get_asset
-from regrasp_tamp.datagen import DatagenConfig, generate_dataset
-from regrasp_tamp.hard_examples import MINED, MiningConfig, mine_dataset, mining_sampler
+from regrasp_tamp.learning.datagen import DatagenConfig, generate_dataset
+from regrasp_tamp.learning.hard_examples import MINED, MiningConfig, mine_dataset, mining_sampler
+from regrasp_tamp.physics.bullet import BulletOracle
 from regrasp_tamp.placement.batches import BatchMaker
 from regrasp_tamp.placement.data import GROUND, PlacementDataset
 from regrasp_tamp.placement.sampler import MODELS_DIR
 from regrasp_tamp.placement.train import TrainConfig, load_model, train
-from regrasp_tamp.stability import BulletOracle
 
 SMALL = DatagenConfig(drops_per_pair=6, max_stable_kept=3)
 QUICK = MiningConfig(num_samples=16, rounds=1, kept_per_round=3, threshold=0.5)

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.collision import CollisionWorld, HeldObject, held_object_hulls
-from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
-from regrasp_tamp.kinematics import (
+from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M
+from regrasp_tamp.manip.collision import CollisionWorld, HeldObject, held_object_hulls
+from regrasp_tamp.manip.kinematics import (
     PLANNING_Q_LOWER,
     PLANNING_Q_UPPER,
     ArmIK,
@@ -18,8 +18,8 @@ from regrasp_tamp.kinematics import (
     ur5_analytic_ik_batch,
     wrap_into_box,
 )
-from regrasp_tamp.robot import HOME_Q, ur5_dh_forward_kinematics
 from regrasp_tamp.scene import Scene
+from regrasp_tamp.sim.robot import HOME_Q, ur5_dh_forward_kinematics
 
 
 @pytest.fixture(scope="module")
@@ -185,7 +185,7 @@ def test_wrapping_into_the_joint_box_keeps_each_configuration_nearest_the_refere
 def test_the_held_hulls_cuts_are_kept_on_disk_and_cover_every_part_once(tmp_path, monkeypatch):
     """`_hull_cuts` chooses contiguous groups of the ordered parts once, writes them next to the
     asset's model and reads them back after; the groups cover every part exactly once."""
-    from regrasp_tamp import collision
+    from regrasp_tamp.manip import collision
 
     monkeypatch.setattr(collision, "cache_dir", lambda: tmp_path)
     asset = next(name for name in ("corkscrew_00", "spoon_05") if len(get_asset(name).parts) > 4)

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from regrasp_tamp.collision import CollisionWorld, HeldObject
-from regrasp_tamp.grasping import GRIPPER_MAX_OPENING_M
-from regrasp_tamp.kinematics import PLANNING_Q_UPPER, ArmIK
-from regrasp_tamp.motion import (
+from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M
+from regrasp_tamp.manip.collision import CollisionWorld, HeldObject
+from regrasp_tamp.manip.kinematics import PLANNING_Q_UPPER, ArmIK
+from regrasp_tamp.manip.motion import (
     MotionConfig,
     MotionFailure,
     plan_to_pose,
@@ -15,8 +15,8 @@ from regrasp_tamp.motion import (
     recheck_trajectory,
     time_parameterize,
 )
-from regrasp_tamp.robot import JOINT_VELOCITY_LIMIT_RAD_S
 from regrasp_tamp.scene import Scene
+from regrasp_tamp.sim.robot import JOINT_VELOCITY_LIMIT_RAD_S
 
 
 def down(x, y, z):

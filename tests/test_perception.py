@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from regrasp_tamp.assets import get_asset
-from regrasp_tamp.perception import PerceptionConfig, check_point_cloud, load_point_cloud, observe_objects
 from regrasp_tamp.scene import Scene
-from regrasp_tamp.station import build_station
+from regrasp_tamp.sim.perception import PerceptionConfig, check_point_cloud, load_point_cloud, observe_objects
+from regrasp_tamp.sim.station import build_station
 
 from .conftest import distance_to_mesh
 

@@ -268,7 +268,7 @@ def test_turned_sampler_splits_proposals_and_stays_deterministic(small_sampler):
 
 
 def test_mask_errors_grow_a_ground_ring_and_shrink_the_edge():
-    from regrasp_tamp.placement_eval import mask_error
+    from regrasp_tamp.learning.placement_eval import mask_error
 
     rng = np.random.default_rng(0)
     points = np.column_stack([rng.uniform(0, 0.1, (2000, 2)), rng.uniform(0.0, 0.05, 2000)])

@@ -2,20 +2,20 @@
 
 import json
 import time
-from dataclasses import replace
 
 import numpy as np
 import pytest
 import yaml
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.grasping import grasps_match
-from regrasp_tamp.motion import MotionConfig
+from regrasp_tamp.gripper import grasps_match
+from regrasp_tamp.manip.motion import MotionConfig
+from regrasp_tamp.physics.bullet import bullet_oracle
+from regrasp_tamp.physics.protocol import pose_change
 from regrasp_tamp.placement import HeuristicSampler
-from regrasp_tamp.plan import TABLE, Plan
+from regrasp_tamp.plan import TABLE, Plan, Support
 from regrasp_tamp.planner import solve_regrasp
 from regrasp_tamp.scene import Scene
-from regrasp_tamp.stability import bullet_oracle, pose_change
 
 
 def _scene_with(teaser_path, tmp_path, mutate) -> Scene:
@@ -113,7 +113,7 @@ def test_plan_round_trips_through_json(teaser_plan, tmp_path):
 
 
 def test_every_trajectory_passes_the_dense_collision_recheck(teaser_plan):
-    from regrasp_tamp.plan_check import recheck_plan
+    from regrasp_tamp.planner.plan_check import recheck_plan
 
     scene, plan = teaser_plan
     assert recheck_plan(plan, scene) == []
@@ -122,7 +122,7 @@ def test_every_trajectory_passes_the_dense_collision_recheck(teaser_plan):
 def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
     import dataclasses
 
-    from regrasp_tamp.plan_check import recheck_plan
+    from regrasp_tamp.planner.plan_check import recheck_plan
 
     scene, plan = teaser_plan
     first = plan.steps[0]  # the held spoon's transfer: swing the upper arm down through the table
@@ -136,8 +136,8 @@ def test_the_recheck_catches_a_trajectory_through_an_obstacle(teaser_plan):
 def test_plan_is_reproducible_under_a_seed(teaser_plan):
     """The same plan, arm motions included, whatever the process planned before (OMPL is seeded
     per motion query): another motion is planned in between."""
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.motion import plan_motion
+    from regrasp_tamp.manip.collision import CollisionWorld
+    from regrasp_tamp.manip.motion import plan_motion
 
     scene, plan = teaser_plan
     q_far = plan.steps[0].trajectory.q[-1]
@@ -158,10 +158,11 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
 
     out = tmp_path / "bench.json"
     args = ["bench", "regrasp", "--scenes", "1", "--methods", "random", "--time-limit", "0.1"]
-    assert main([*args, "--planner", "recovery_tilt_deg=5", "--planner", "max_depth=2", "--json", str(out)]) == 0
+    assert main([*args, "--planner", "certification.recovery_tilt_deg=5", "--planner", "search.max_depth=2",
+                 "--json", str(out)]) == 0
     result = json.loads(out.read_text())
     planner = result["planner"]
-    assert planner["recovery_tilt_deg"] == 5.0 and planner["max_depth"] == 2
+    assert planner["certification"]["recovery_tilt_deg"] == 5.0 and planner["search"]["max_depth"] == 2
     for when in ("before", "after"):  # the machine's speed, timed around the run
         reference = result["machine_reference_s"][when]
         assert 0.0 < reference["python"] < reference["total"]
@@ -169,43 +170,45 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
         assert reference["total"] == pytest.approx(parts, abs=1e-3)
     machine = result["machine"]  # and what it is: the CPU and the libraries' versions
     assert machine["cores"] >= 1 and machine["cpu"] and machine["packages"]["numpy"] == np.__version__
-    assert main([*args, "--planner", "no_such_setting=1"]) == 2
-    assert main([*args, "--planner", "max_depth=deep"]) == 2
+    assert main([*args, "--planner", "search.no_such_setting=1"]) == 2
+    assert main([*args, "--planner", "search.max_depth=deep"]) == 2
     captured = capsys.readouterr()
     assert "machine reference workload" in captured.out
-    assert "no_such_setting" in captured.err and "max_depth must be of type int" in captured.err
+    assert "no_such_setting" in captured.err and "search.max_depth=deep': must be of type int" in captured.err
 
 
 def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
     """At the start of a benchmark scene, the target's picks screened where it lies serve a small move
     on the table; a pose out of the arm's reach has no pick, and nothing is checked in full for it."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.perception import observe_scene
-    from regrasp_tamp.plan import Placement
-    from regrasp_tamp.planner import PlannerConfig, _Search
-    from regrasp_tamp.streams import StageTimer
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement, Support
+    from regrasp_tamp.planner import PlannerConfig
+    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.planner.search import RegraspSearch
+    from regrasp_tamp.planner.streams import StageTimer
+    from regrasp_tamp.sim.perception import observe_scene
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_15.yaml")
     observed, clouds = observe_scene(scene)
-    search = _Search(scene, HeuristicSampler(), PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds,
-                     observed)
-    root = search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+    search = RegraspSearch(scene, HeuristicSampler(), library_models(scene), PlannerConfig(), 0,
+                           time.perf_counter() + 120, StageTimer(), clouds, observed)
+    root = search.root
     target = scene.target_object
     X_now = observed[target]
-    assert search.pick_grasps(root, target) and search.graspable_at(root, target, X_now)
-    checked = dict(search._picks)
+    assert search.picks.pick_grasps(root, target) and search.picks.graspable_at(root, target, X_now)
+    checked = dict(search.picks._picks)
     ops = list(checked.values())  # full checks stop at the first valid pick
     assert ops[-1] is not None and all(op is None for op in ops[:-1])
     far = X_now.copy()
     far[0, 3] += 3.0
-    assert not search.graspable_at(root, target, far)
-    assert search.make_edge(root, target, Placement(target, TABLE, far, 1.0)) is None
-    assert search._picks == checked  # no full grasp check was spent on it
+    assert not search.picks.graspable_at(root, target, far)
+    assert search.picks.make_edge(root, target, Placement(target, Support.table(), far, 1.0)) is None
+    assert search.picks._picks == checked  # no full grasp check was spent on it
     moved = X_now.copy()
     moved[1, 3] += 0.05
-    pick, place = search.make_edge(root, target, Placement(target, TABLE, moved, 1.0))
+    pick, place = search.picks.make_edge(root, target, Placement(target, Support.table(), moved, 1.0))
     assert pick.success and place.success
-    assert any(grasps_match(pick.grasp, g) for g in search.pick_grasps(root, target))
+    assert any(grasps_match(pick.grasp, g) for g in search.picks.pick_grasps(root, target))
 
 
 def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
@@ -215,21 +218,22 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
     one. With the model's grasps too (the default) a nearer pick exists and the first search plans."""
     from pathlib import Path
 
-    from regrasp_tamp.grasping import axis_distance
+    from regrasp_tamp.gripper import axis_distance
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig
 
     scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
     sampler = make_sampler("learned")
-    cloud = PlannerConfig(grasp_source="cloud", fallback_table_clearance_m=None)
-    dry = solve_regrasp(scene, sampler=sampler, time_limit=60, config=replace(cloud, fallback_com_offset_m=None))
+    cloud = PlannerConfig().with_overrides(["grasps.source=cloud", "grasps.fallback_table_clearance_m=null"])
+    dry = solve_regrasp(scene, sampler=sampler, time_limit=60,
+                        config=cloud.with_overrides(["grasps.fallback_com_offset_m=null"]))
     assert not dry.success and "ran dry" in dry.reason and dry.graph["searches"] == 1
     plan = solve_regrasp(scene, sampler=sampler, time_limit=60, config=cloud)
     assert plan.success, plan.reason
     assert plan.graph["searches"] == 2
     p_OScm = get_asset(scene.object(scene.target_object).asset).p_OScm
     offsets = [axis_distance(s.grasp, p_OScm) for s in plan.steps if s.kind == "pick" and s.object_name == "target"]
-    assert max(offsets) > PlannerConfig().max_com_offset_m
+    assert max(offsets) > PlannerConfig().grasps.max_com_offset_m
     with_model = solve_regrasp(scene, sampler=sampler, time_limit=60)
     assert with_model.success and with_model.graph["searches"] == 1, with_model.reason
 
@@ -240,9 +244,9 @@ def test_dry_streams_search_again_with_the_fingers_nearer_the_table():
     planner searches again with the arm allowed 0.1 mm from the table at the grasp and place
     configurations (only there, and only from the table) and plans: pick, place in the bowl, pick
     in the target grasp."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.collision import TABLE_BODY, CollisionWorld
-    from regrasp_tamp.operations import OperationChecker, OperationConfig, OperationFailure
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.manip.collision import TABLE_BODY, CollisionWorld
+    from regrasp_tamp.manip.operations import OperationChecker, OperationConfig, OperationFailure
     from regrasp_tamp.planner import PlannerConfig
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_19.yaml")
@@ -254,7 +258,7 @@ def test_dry_streams_search_again_with_the_fingers_nearer_the_table():
     world = CollisionWorld(scene)
     strict = OperationChecker(world).check_grasp(first.object_name, first.grasp, X_WO=first.X_WO)
     assert strict.failure is OperationFailure.GRASP_IN_COLLISION and TABLE_BODY in strict.message
-    nearer = OperationConfig(table_clearance_at_object_m=PlannerConfig().fallback_table_clearance_m)
+    nearer = OperationConfig(table_clearance_at_object_m=PlannerConfig().grasps.fallback_table_clearance_m)
     op = OperationChecker(world, config=nearer).check_grasp(first.object_name, first.grasp, X_WO=first.X_WO)
     assert op.success, op.message
     close = world.contacts(op.q_grasp, 0.001)
@@ -269,49 +273,53 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     the target grasp is a valid operation), the bridge grasps that pass their screen at one of them,
     offers the goals while their mug stands where it started, and counts the placements still
     needed in the best-first key. A scene steered over resting faces (bench_25) is left alone."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.plan import Node
-    from regrasp_tamp.planner import PlannerConfig, _Search
-    from regrasp_tamp.streams import StageTimer
+    from regrasp_tamp.planner import PlannerConfig
+    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.planner.search import RegraspSearch
+    from regrasp_tamp.planner.streams import StageTimer
+    from regrasp_tamp.sim.perception import observe_scene
 
     sampler = make_sampler("learned")
 
     def start(name):
         scene = Scene.from_yaml(BENCH_SCENES_DIR / f"{name}.yaml")
         observed, clouds = observe_scene(scene)
-        search = _Search(scene, sampler, PlannerConfig(), 0, time.perf_counter() + 120, StageTimer(), clouds, observed)
-        return search, search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+        search = RegraspSearch(scene, sampler, library_models(scene), PlannerConfig(), 0, time.perf_counter() + 120,
+                               StageTimer(), clouds, observed)
+        return search, search.root
 
     search, root = start("bench_02")
     target = search.target
-    assert search.steers_to_supports()
-    goals = search.support_goals()
-    assert goals and all(g.support.startswith("mug") for g in goals)
+    assert search.goals.steers_to_supports()
+    goals = search.goals.support_goals()
+    assert goals and all(g.support.name.startswith("mug") for g in goals)
     for goal in goals:
-        assert search.goal_operation(search._with_target_at(root, goal)) is not None
-    assert search._bridges
-    for grasp in search._bridges:
+        assert search.goal_operation(search.goals.with_target_at(root, goal)) is not None
+    assert search.goals.bridges
+    for grasp in search.goals.bridges:
         ok = []
         for goal in goals:
-            search.set_world(search._with_target_at(root, goal), hand_empty=True)
-            ok.append(search.checker.screen_grasp(target, grasp, goal.X_WO) is None)
+            with search.world.at(search.goals.with_target_at(root, goal).poses):
+                ok.append(search.checker.screen_grasp(target, grasp, goal.X_WO) is None)
         assert any(ok)
     support = goals[0].support
-    assert search.goals_on(root, support)
+    assert search.goals.goals_on(root, support)
     moved = dict(root.poses)
-    moved[support] = moved[support].copy()
-    moved[support][0, 3] += 0.05
-    assert not search.goals_on(Node(-1, moved, root.id, 1, supports=root.supports), support)
-    assert search.goal_placements_needed(root) == 2.0
-    orientations = search.bridge_orientations(root, root.poses[target])
+    moved[support.name] = moved[support.name].copy()
+    moved[support.name][0, 3] += 0.05
+    assert not search.goals.goals_on(Node(-1, moved, root.id, 1, supports=root.supports), support)
+    assert search.goals.goal_placements_needed(root) == 2.0
+    orientations = search.goals.bridge_orientations(root, root.poses[target], search.picks.pick_grasps(root, target))
     assert orientations and all(np.allclose(R.T @ R, np.eye(3), atol=1e-9) for R in orientations)
 
     turning, turning_root = start("bench_25")
-    assert turning.turning and not turning.steers_to_supports()
-    assert turning.bridge_orientations(turning_root, turning_root.poses[turning.target]) == []
-    assert turning._goals is None and turning.goal_placements_needed(turning_root) == 0.0
+    assert turning.turnover.turning and not turning.goals.steers_to_supports()
+    here = turning.picks.pick_grasps(turning_root, turning.target)
+    assert turning.goals.bridge_orientations(turning_root, turning_root.poses[turning.target], here) == []
+    assert turning.goals._goals is None and turning.goals.goal_placements_needed(turning_root) == 0.0
 
 
 def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
@@ -319,36 +327,39 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
     learned generator does not propose there (it puts the spatula on the box's floor). Seeds, the
     spatula turned so that the target grasp comes from above and dropped onto the box at a lattice
     of spots and turns, judged by the sampler's classifier, hold goals; without them none is found."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.goal_steering import seed_poses
-    from regrasp_tamp.perception import observe_scene
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.planner import PlannerConfig, _Search
-    from regrasp_tamp.streams import StageTimer
+    from regrasp_tamp.planner import PlannerConfig
+    from regrasp_tamp.planner.goal_steering import seed_poses
+    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.planner.search import RegraspSearch
+    from regrasp_tamp.planner.streams import StageTimer
+    from regrasp_tamp.sim.perception import observe_scene
 
     sampler = make_sampler("learned")
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_09.yaml")
     observed, clouds = observe_scene(scene)
 
     def start(config):
-        search = _Search(scene, sampler, config, 0, time.perf_counter() + 120, StageTimer(), clouds, observed)
-        return search, search.add_node(observed, None, 0, supports={n: TABLE for n in observed})
+        search = RegraspSearch(scene, sampler, library_models(scene), config, 0, time.perf_counter() + 120,
+                               StageTimer(), clouds, observed)
+        return search, search.root
 
-    unseeded, _ = start(PlannerConfig(seed_grid=0))
-    assert unseeded.steers_to_supports() and unseeded.support_goals() == []
+    unseeded, _ = start(PlannerConfig().with_overrides(["goals.seed_grid=0"]))
+    assert unseeded.goals.steers_to_supports() and unseeded.goals.support_goals() == []
     search, root = start(PlannerConfig())
-    goals = search.support_goals()
-    assert goals and all(g.support == "box_1" for g in goals)
+    goals = search.goals.support_goals()
+    assert goals and all(g.support == Support("box_1") for g in goals)
     for goal in goals:
-        assert search.goal_operation(search._with_target_at(root, goal)) is not None
-    assert search._bridges
+        assert search.goal_operation(search.goals.with_target_at(root, goal)) is not None
+    assert search.goals.bridges
 
-    target, box = search.assets[search.target], search.assets["box_1"]
+    target, box = search.models[search.target], search.models["box_1"].name
     R_WO = search.views(root, search.target, on_table=False)[1][:3, :3]
     table_z = float(scene.X_WT[2, 3])
     seeds = seed_poses(target, [R_WO], clouds["box_1"], [(box, observed["box_1"])], table_z, yaws=4, grid=3)
     assert seeds
-    vertices = np.asarray(get_asset(target).mesh.vertices)
+    vertices = np.asarray(target.mesh.vertices)
     for X in seeds:
         assert (vertices @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005  # on the box, not the table
         assert np.allclose(X[2, :3], R_WO[2])  # turned about the vertical only
@@ -359,10 +370,10 @@ def test_a_pick_of_what_the_plan_placed_aims_where_drake_lets_it_rest():
     finds the target where Drake brings it to rest, a few mm into the box and the box into the
     table (`PhysicsCertification.aimed_pick`), not at the certified (PyBullet) pose it was set down
     at; its fingers close there, and the plan passes the dense re-check with that pose."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.collision import CollisionWorld
-    from regrasp_tamp.grasping import X_OG_from_grasp
-    from regrasp_tamp.plan_check import recheck_plan
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.gripper import X_OG_from_grasp
+    from regrasp_tamp.manip.collision import CollisionWorld
+    from regrasp_tamp.planner.plan_check import recheck_plan
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_09.yaml")
     plan = solve_regrasp(scene, time_limit=60.0, seed=0)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from regrasp_tamp.robot import ARM_JOINTS, JOINT_VELOCITY_LIMIT_RAD_S, ur5_dh_forward_kinematics
 from regrasp_tamp.scene import Scene
-from regrasp_tamp.station import StationConfig, build_station
+from regrasp_tamp.sim.robot import ARM_JOINTS, JOINT_VELOCITY_LIMIT_RAD_S, ur5_dh_forward_kinematics
+from regrasp_tamp.sim.station import StationConfig, build_station
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import yaml
 
 from regrasp_tamp.cli import main
 from regrasp_tamp.scene import Scene, SceneError
-from regrasp_tamp.station import StationConfig, build_station
+from regrasp_tamp.sim.station import StationConfig, build_station
 
 
 def test_yaml_round_trip(teaser_path, tmp_path):

@@ -8,9 +8,11 @@ from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets import get_asset
 from regrasp_tamp.cli import main
-from regrasp_tamp.datagen import GROUND, DatagenConfig, dataset_pairs, generate_dataset, generate_pair
+from regrasp_tamp.learning.datagen import GROUND, DatagenConfig, dataset_pairs, generate_dataset, generate_pair
+from regrasp_tamp.physics.bullet import BulletOracle
+from regrasp_tamp.physics.oracle import check_placement
+from regrasp_tamp.physics.protocol import Dynamics
 from regrasp_tamp.placement.data import PairData, PlacementDataset, pair_key
-from regrasp_tamp.stability import BulletOracle, Dynamics, check_placement
 
 
 def pose(xyz, rpy_rad=(0.0, 0.0, 0.0)):
@@ -144,7 +146,7 @@ def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle, ph
     """`tilt_verdicts` simulates every second tilt in the worker process, and `in_worker` any
     oracle call: its answers are the ones this process finds, bit for bit (tilts that a pose
     recovers from and ones that topple it; rest poses)."""
-    from regrasp_tamp import stability_worker
+    from regrasp_tamp.physics import worker as stability_worker
 
     worker = physics_worker
     hammer, mug = get_asset("hammer_00"), get_asset("mug_00")

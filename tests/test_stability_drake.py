@@ -3,8 +3,8 @@
 import numpy as np
 
 from regrasp_tamp.assets import get_asset
-from regrasp_tamp.stability import pose_change
-from regrasp_tamp.stability_drake import DrakeOracle
+from regrasp_tamp.physics.drake import DrakeOracle
+from regrasp_tamp.physics.protocol import pose_change
 
 
 def test_drake_trials_on_one_diagram_give_the_verdicts_of_fresh_oracles():
@@ -35,7 +35,7 @@ def test_a_fork_let_go_tilted_comes_to_rest_lying_flat_and_one_beside_a_bowl_fal
     a spoon let go at a bowl's rim height beside the bowl falls to the table: no rest on the bowl."""
     from scipy.spatial.transform import Rotation
 
-    from regrasp_tamp.stability import NOMINAL
+    from regrasp_tamp.physics.protocol import NOMINAL
 
     oracle = DrakeOracle()
     fork, spoon, bowl = get_asset("fork_00"), get_asset("spoon_00"), get_asset("bowl_00")
@@ -56,9 +56,9 @@ def test_a_fork_let_go_tilted_comes_to_rest_lying_flat_and_one_beside_a_bowl_fal
 def test_a_drake_trial_in_the_physics_worker_is_this_processs(physics_worker):
     """`in_worker("drake_check" | "drake_rest_pose", ...)` (a candidate plan's aimed picks): the
     verdicts and rest poses this process finds, for a spoon let go in a bowl and 5 cm above its rim."""
-    from regrasp_tamp.stability import NOMINAL
-    from regrasp_tamp.stability_drake import drake_oracle
-    from regrasp_tamp.stability_worker import in_worker
+    from regrasp_tamp.physics.drake import drake_oracle
+    from regrasp_tamp.physics.protocol import NOMINAL
+    from regrasp_tamp.physics.worker import in_worker
 
     spoon, bowl = get_asset("spoon_00"), get_asset("bowl_00")
     inside, above = np.eye(4), np.eye(4)

@@ -5,7 +5,7 @@ import itertools
 
 import numpy as np
 
-from regrasp_tamp.turnover import TurnGraph, resting_faces
+from regrasp_tamp.planner.turnover import TurnGraph, resting_faces
 
 # A 20 x 10 x 6 cm box (O at its centre).
 CORNERS_O = np.array(list(itertools.product((-0.1, 0.1), (-0.05, 0.05), (-0.03, 0.03))))
@@ -48,22 +48,19 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
 def _search(scene_path, sampler=None, config=None):
     import time
 
-    from regrasp_tamp.perception import observe_scene
     from regrasp_tamp.placement import HeuristicSampler
-    from regrasp_tamp.plan import TABLE
-    from regrasp_tamp.planner import PlannerConfig, _Search
+    from regrasp_tamp.planner import PlannerConfig
+    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.planner.search import RegraspSearch
+    from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.scene import Scene
-    from regrasp_tamp.streams import StageTimer
+    from regrasp_tamp.sim.perception import observe_scene
 
     scene = Scene.from_yaml(scene_path)
     observed, clouds = observe_scene(scene)
-    search = _Search(scene, sampler or HeuristicSampler(), config or PlannerConfig(), 0, time.perf_counter() + 120,
-                     StageTimer(), clouds, observed)
-    held = scene.held_object
-    poses = {n: X for n, X in observed.items() if held is None or n != held.name}
-    root = search.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
-                           {n: TABLE for n in poses})
-    return scene, search, root
+    search = RegraspSearch(scene, sampler or HeuristicSampler(), library_models(scene), config or PlannerConfig(), 0,
+                           time.perf_counter() + 120, StageTimer(), clouds, observed)
+    return scene, search, search.root
 
 
 def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
@@ -71,33 +68,33 @@ def test_the_search_steers_a_turn_over_onto_faces_nearer_the_goal():
     search's turn graph over the faces of the hammer's model shows the sampler a face nearer a goal
     face and ranks placements on it first."""
     from regrasp_tamp.assets.library import get_asset
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement, Support
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
     target = scene.target_object
-    graph = search.turn_graph(target)
-    faces = search._faces[target]
+    graph = search.turnover.turn_graph(target)
+    faces = search.turnover.faces(target)
     vertices_O = np.asarray(get_asset(scene.object(target).asset).mesh.vertices)
     for X_WO in faces:  # every face pose rests on the table top
         assert abs((vertices_O @ X_WO[:3, :3].T + X_WO[:3, 3])[:, 2].min() - scene.X_WT[2, 3]) < 1e-6
-    start = search.resting_face(target, root.poses[target])
-    assert search.turning and graph.goal_ok.any() and not graph.goal_ok[start]
-    next_faces = search.next_faces(root, target)
+    start = search.turnover.resting_face(target, root.poses[target])
+    assert search.turnover.turning and graph.goal_ok.any() and not graph.goal_ok[start]
+    next_faces = search.turnover.next_faces(root, target)
     assert next_faces and all(graph.to_goal[k] < graph.to_goal[start] for k in next_faces)
-    assert all(search.reachable_faces(root, target)[next_faces])
-    assert search.placements_needed(root) == 1 + graph.to_goal[next_faces[0]]
+    assert all(search.turnover.reachable_faces(root, target)[next_faces])
+    assert search.turnover.placements_needed(root) == 1 + graph.to_goal[next_faces[0]]
     views = search.views(root, target, on_table=True)
     R_next = faces[next_faces[0]][:3, :3]
     assert any(np.allclose(V[:3, :3], R_next) for V in views)
     # A placement on the nearer face comes before one on the start face, whatever the scores.
     X_next = root.poses[target].copy()
     X_next[:3, :3] = R_next
-    ranked = search.faces_to_goal(root, target, [Placement(target, TABLE, root.poses[target], 0.9),
-                                                 Placement(target, TABLE, X_next, 0.5)])
+    ranked = search.turnover.faces_to_goal(root, target, [Placement(target, Support.table(), root.poses[target], 0.9),
+                                                          Placement(target, Support.table(), X_next, 0.5)])
     assert ranked[1] < ranked[0]
     # On the mug the table's faces say nothing: as far from a goal as where the hammer lies now.
-    on_mug = search.faces_to_goal(root, target, [Placement(target, "mug_1", X_next, 0.5)])
+    on_mug = search.turnover.faces_to_goal(root, target, [Placement(target, Support("mug_1"), X_next, 0.5)])
     assert on_mug == [graph.to_goal[start]]
 
 
@@ -106,13 +103,13 @@ def test_a_turning_search_tries_the_supports_in_turn():
     first among its supports, and its placements there (where the target grasp passes the cheap
     screen and fails the full check) used to fill the root's first twelve children. The supports
     now take turns, one child each."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_23.yaml", make_sampler("learned"))
-    assert search.turning
+    assert search.turnover.turning
     children = search.children(root, target_only=True)
-    supports = [search.edges[next(children).id].placement.support.split("@")[0] for _ in range(2)]
+    supports = [search.graph.edges[next(children).id].placement.support.name for _ in range(2)]
     assert sorted(supports) == ["box_1", "table"]
 
 
@@ -120,9 +117,9 @@ def test_the_search_does_not_steer_when_no_face_leads_to_a_goal(teaser_path):
     """The teaser's spoon has no face on the table where the target grasp passes: its goal is on the
     mug, so the search ranks by steps alone."""
     scene, search, root = _search(teaser_path)
-    graph = search.turn_graph(scene.target_object)
-    assert not graph.goal_ok.any() and not search.turning
-    assert search.faces_to_goal(root, scene.target_object, []) == []
+    graph = search.turnover.turn_graph(scene.target_object)
+    assert not graph.goal_ok.any() and not search.turnover.turning
+    assert search.turnover.faces_to_goal(root, scene.target_object, []) == []
 
 
 def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goals():
@@ -131,26 +128,27 @@ def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goal
     such placements used up every table spot's placements before those on the face one step from the
     goal. They now rank by their face's distance to the goal like any other. (The face graph
     of the grasps from the hammer's cloud: the model's grasps link more faces.)"""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement, Support
     from regrasp_tamp.planner import PlannerConfig
 
-    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml", config=PlannerConfig(grasp_source="cloud"))
+    cloud_grasps = PlannerConfig().with_overrides(["grasps.source=cloud"])
+    scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml", config=cloud_grasps)
     target = scene.target_object
-    graph = search.turn_graph(target)
-    faces = search._faces[target]
-    start = search.resting_face(target, root.poses[target])
-    near = search.next_faces(root, target)[0]
+    graph = search.turnover.turn_graph(target)
+    faces = search.turnover.faces(target)
+    start = search.turnover.resting_face(target, root.poses[target])
+    near = search.turnover.next_faces(root, target)[0]
     goal = int(np.flatnonzero(graph.goal_ok)[0])
-    on = [Placement(target, f"{TABLE}@0", faces[k], 0.9) for k in (start, near, goal)]
-    assert search.on_non_goal_face(target, on + [Placement(target, "mug_1", faces[start], 0.9)]) == \
-        [True, True, False, False]
+    on = [Placement(target, Support.table(0), faces[k], 0.9) for k in (start, near, goal)]
+    on_mug = Placement(target, Support("mug_1"), faces[start], 0.9)
+    assert search.turnover.on_non_goal_face(target, on + [on_mug]) == [True, True, False, False]
     ranked = search.candidates(root, target, on[:2])
-    ranked_faces = [search.resting_face(target, p.X_WO) for p in ranked]
+    ranked_faces = [search.turnover.resting_face(target, p.X_WO) for p in ranked]
     assert set(ranked_faces) == {start, near}
-    search.set_world(root, hand_empty=True)
-    assert any(search.checker.screen_grasp(target, scene.target_grasp, p.X_WO) is None
-               for p, k in zip(ranked, ranked_faces) if k == start)  # the screen alone would rank these first
+    with search.world.at(root.poses):
+        assert any(search.checker.screen_grasp(target, scene.target_grasp, p.X_WO) is None
+                   for p, k in zip(ranked, ranked_faces) if k == start)  # the screen alone would rank these first
     assert max(i for i, k in enumerate(ranked_faces) if k == near) < min(i for i, k in enumerate(ranked_faces)
                                                                           if k == start)
 
@@ -158,50 +156,51 @@ def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goal
 def test_a_placements_physics_checks_are_shared_by_the_nodes_that_share_its_support(monkeypatch):
     """The oracle sees the object and its support only: at another node where the support stands where
     it did, the same proposal gets the same verdict without simulating it again."""
-    from regrasp_tamp import stability
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.physics import bullet
+    from regrasp_tamp.plan import Placement, Support
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
     target = scene.target_object
-    search.turn_graph(target)
-    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    search.turnover.turn_graph(target)
+    X_WO = search.turnover.faces(target)[search.turnover.resting_face(target, root.poses[target])].copy()
     X_WO[2, 3] += 0.003
-    oracle, calls = stability.bullet_oracle(), []
+    oracle, calls = bullet.bullet_oracle(), []
     check = oracle.check
     monkeypatch.setattr(oracle, "check", lambda *a, **k: calls.append(a) or check(*a, **k))
-    first = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    first = search.certification.certified(root, Placement(target, Support.table(0), X_WO, 0.9))
     assert first is not None and calls
     moved = dict(root.poses)
     moved["mug_1"] = moved["mug_1"].copy()
     moved["mug_1"][1, 3] += 0.05
-    child = search.add_node(moved, root.id, 1, supports=root.supports)
+    child = search.graph.add_node(moved, root.id, 1, supports=root.supports)
     n = len(calls)
-    again = search.certified(child, Placement(target, f"{TABLE}@1", X_WO, 0.5))
+    again = search.certification.certified(child, Placement(target, Support.table(1), X_WO, 0.5))
     assert len(calls) == n and np.array_equal(again.X_WO, first.X_WO) and again.score == 0.5
     elsewhere = X_WO.copy()
     elsewhere[0, 3] += 0.01
-    search.certified(child, Placement(target, f"{TABLE}@1", elsewhere, 0.5))
+    search.certification.certified(child, Placement(target, Support.table(1), elsewhere, 0.5))
     assert len(calls) > n
 
 
 def test_a_placement_holds_in_drake_where_drake_brings_it_to_rest_there():
     """`holds_in_drake` (a candidate plan's placements, with `drake_check_plans`): a face of the
     target resting on the table holds; the same pose 4 cm up is where it would fall from, not rest."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.plan import TABLE, Placement
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement, Support
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
     target = scene.target_object
-    search.turn_graph(target)
-    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    search.turnover.turn_graph(target)
+    X_WO = search.turnover.faces(target)[search.turnover.resting_face(target, root.poses[target])].copy()
     X_WO[2, 3] += 0.002
-    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
-    assert resting is not None and search.holds_in_drake(root, 1, resting)
+    resting = search.certification.certified(root, Placement(target, Support.table(0), X_WO, 0.9))
+    assert resting is not None and search.certification.holds_in_drake(root, 1, resting)
     lifted = resting.X_WO.copy()
     lifted[2, 3] += 0.04
-    assert not search.holds_in_drake(root, 2, Placement(target, f"{TABLE}@0", lifted, 0.9))
-    assert search.holds_in_drake(root, 1, Placement(target, f"{TABLE}@0", lifted, 0.9))  # a child's verdict is kept
+    assert not search.certification.holds_in_drake(root, 2, Placement(target, Support.table(0), lifted, 0.9))
+    # a child's verdict is kept
+    assert search.certification.holds_in_drake(root, 1, Placement(target, Support.table(0), lifted, 0.9))
 
 
 def test_a_pick_of_what_the_plan_placed_is_aimed_where_drake_brings_it_to_rest():
@@ -209,61 +208,62 @@ def test_a_pick_of_what_the_plan_placed_is_aimed_where_drake_brings_it_to_rest()
     compliant contact); the pick of it is a valid operation at Drake's rest pose, the same grasp
     in the object; none is predicted where it falls farther than a placement may settle, or on a
     support that lies tipped over."""
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.grasping import grasps_match
-    from regrasp_tamp.plan import TABLE, Placement
-    from regrasp_tamp.stability import pose_change
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.gripper import grasps_match
+    from regrasp_tamp.physics.protocol import pose_change
+    from regrasp_tamp.plan import TABLE, Placement, Support
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
     target = scene.target_object
-    search.turn_graph(target)
-    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
-    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    search.turnover.turn_graph(target)
+    X_WO = search.turnover.faces(target)[search.turnover.resting_face(target, root.poses[target])].copy()
+    resting = search.certification.certified(root, Placement(target, Support.table(0), X_WO, 0.9))
     poses = {**root.poses, target: resting.X_WO}
-    X_WO_drake = search.drake_rest_pose(poses, target, TABLE)
+    X_WO_drake = search.certification.drake_rest_pose(poses, target, TABLE)
     shift_m, turn_deg = pose_change(resting.X_WO, X_WO_drake)
     assert 0.0003 < resting.X_WO[2, 3] - X_WO_drake[2, 3] and shift_m < 0.005 and turn_deg < 3.0
-    child = search.add_node(poses, root.id, 1, supports=root.supports)
-    op = next(search.pick(child, target, k) for k in range(len(search.pick_grasps(child, target)))
-              if search.pick(child, target, k) is not None)
-    aimed_poses, aimed = search.aimed_pick(child.poses, op, TABLE)
+    child = search.graph.add_node(poses, root.id, 1, supports=root.supports)
+    op = next(search.picks.pick(child, target, k) for k in range(len(search.picks.pick_grasps(child, target)))
+              if search.picks.pick(child, target, k) is not None)
+    aimed_poses, aimed = search.certification.aimed_pick(child.poses, op, TABLE)
     assert aimed.success and np.allclose(aimed.X_WO, X_WO_drake) and np.allclose(aimed_poses[target], X_WO_drake)
     assert grasps_match(aimed.grasp, op.grasp, position_tol_m=1e-9, angle_tol_deg=1e-6)
     dropped = {**child.poses, target: resting.X_WO.copy()}
     dropped[target][2, 3] += 0.08  # let go 8 cm up, it falls farther than `max_settle_shift_m`
-    assert search.drake_rest_pose(dropped, target, TABLE) is None
-    kept_poses, kept = search.aimed_pick(dropped, op, TABLE)
+    assert search.certification.drake_rest_pose(dropped, target, TABLE) is None
+    kept_poses, kept = search.certification.aimed_pick(dropped, op, TABLE)
     assert kept_poses is dropped and kept is op
     support = next(n for n in root.poses if n != target)
     tipped = dict(poses)
     tipped[support] = root.poses[support] @ np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])
-    assert search.drake_rest_pose(tipped, target, support) is None
+    assert search.certification.drake_rest_pose(tipped, target, support) is None
 
 
 def test_two_tilts_are_checked_as_an_edge_is_built_and_the_other_two_for_a_candidate_plan(monkeypatch):
     """`recovers` drops the resting pose from the +-x_W tilts when `certified` builds an edge, and from
     the +-y_W tilts only when `realise` takes it into a candidate plan, which drops the child whose
     placement one of them topples (before any motion is planned); each verdict is simulated once."""
-    from regrasp_tamp import certification
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.plan import TABLE, Placement
-    from regrasp_tamp.planner import Edge
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.plan import Placement, Support
+    from regrasp_tamp.planner import certification
+    from regrasp_tamp.planner.graph import Edge
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_06.yaml")
     target = scene.target_object
-    search.turn_graph(target)
-    X_WO = search._faces[target][search.resting_face(target, root.poses[target])].copy()
+    search.turnover.turn_graph(target)
+    X_WO = search.turnover.faces(target)[search.turnover.resting_face(target, root.poses[target])].copy()
     X_WO[2, 3] += 0.002
     axes = []
     monkeypatch.setattr(certification, "tilt_verdicts",  # -y_W topples it
                         lambda obj, support, X_SO, todo, tilt: axes.extend(todo) or {a: a != 3 for a in todo})
-    resting = search.certified(root, Placement(target, f"{TABLE}@0", X_WO, 0.9))
+    resting = search.certification.certified(root, Placement(target, Support.table(0), X_WO, 0.9))
     assert resting is not None and axes == [0, 1]
-    child = search.add_node({**root.poses, target: resting.X_WO}, root.id, 1, supports=root.supports)
-    search.edges[child.id] = Edge(root.id, child.id, target, resting, None, None)
-    assert search.realise(child, None) is None and child.id in search.dead
+    child = search.graph.add_node({**root.poses, target: resting.X_WO}, root.id, 1, supports=root.supports)
+    search.graph.add_edge(Edge(root.id, child.id, target, resting, None, None))
+    assert search.realiser.realise(child, None) is None and child.id in search.graph.dead
     assert axes == [0, 1, 2, 3]
-    assert not search.recovers(root, resting, all_tilts=True) and search.recovers(root, resting)
+    checks = search.certification
+    assert not checks.recovers(root, resting, all_tilts=True) and checks.recovers(root, resting)
     assert axes == [0, 1, 2, 3]
 
 
@@ -273,29 +273,29 @@ def test_a_screwdriver_stands_on_its_end_to_roll_onto_another_side():
     end links them all. The sampler proposes no such pose, so the face itself is offered at a
     table spot, where physics certifies it."""
     from regrasp_tamp.assets.library import get_asset
-    from regrasp_tamp.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.plan import TABLE
+    from regrasp_tamp.plan import Support
 
     scene, search, root = _search(BENCH_SCENES_DIR / "bench_22.yaml", make_sampler("learned"))
     target = scene.target_object
-    graph = search.turn_graph(target)
-    faces = search._faces[target]
+    graph = search.turnover.turn_graph(target)
+    faces = search.turnover.faces(target)
     ends = [k for k, X_WO in enumerate(faces) if abs(X_WO[2, 0]) > 0.99]  # the handle's axis x_O vertical
     assert len(ends) == 1
     end, sides = ends[0], [k for k in range(len(faces)) if k != ends[0]]
-    assert search.turning and graph.linked[end, sides].all()
+    assert search.turnover.turning and graph.linked[end, sides].all()
     assert not (graph.linked[np.ix_(sides, sides)] & ~np.eye(len(sides), dtype=bool)).any()
     # The held grasp puts it down on a side two placements from a goal face: the end is next.
     node = next(search.children(root, target_only=True))
-    assert graph.to_goal[search.resting_face(target, node.poses[target])] == 2
-    assert search.next_faces(node, target) == [end]
-    xy = np.array(search.config.table_spots_xy[1])
-    offered = search.face_placements(node, target, f"{TABLE}@1", xy, [])
-    assert [search.resting_face(target, p.X_WO) for p in offered] == [end]
+    assert graph.to_goal[search.turnover.resting_face(target, node.poses[target])] == 2
+    assert search.turnover.next_faces(node, target) == [end]
+    xy = np.array(search.config.placements.table_spots_xy[1])
+    offered = search.turnover.face_placements(node, target, Support.table(1), xy, [])
+    assert [search.turnover.resting_face(target, p.X_WO) for p in offered] == [end]
     X_WO, asset = offered[0].X_WO, get_asset(scene.object(target).asset)
     vertices_W = np.asarray(asset.mesh.vertices) @ X_WO[:3, :3].T + X_WO[:3, 3]
     assert abs(vertices_W[:, 2].min() - scene.X_WT[2, 3]) < 1e-6  # on the table top, its centre of mass over the spot
     np.testing.assert_allclose((X_WO[:3, :3] @ asset.p_OScm + X_WO[:3, 3])[:2], xy, atol=1e-9)
-    assert search.certified(node, offered[0]) is not None
-    assert search.face_placements(node, target, f"{TABLE}@1", xy, offered) == []  # proposed already
+    assert search.certification.certified(node, offered[0]) is not None
+    assert search.turnover.face_placements(node, target, Support.table(1), xy, offered) == []  # proposed already

@@ -22,7 +22,7 @@ import numpy as np
 FORMAT_VERSION = 1
 GROUND = "ground"
 REASONS = ("stable", "penetration", "fell_off", "floating", "slid", "toppled", "support_moved", "not_settled")
-SOURCES = ("drop", "perturbed", "sunk", "lifted", "mined")  # mined: regrasp_tamp.hard_examples
+SOURCES = ("drop", "perturbed", "sunk", "lifted", "mined")  # mined: regrasp_tamp.learning.hard_examples
 
 
 def pair_key(object_name: str, support_name: str) -> str:

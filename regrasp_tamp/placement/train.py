@@ -42,7 +42,7 @@ class TrainConfig:
     seed: int = 0
     threads: int = 1
     proposals: int = 32  # generator: predictions per sample in the matching loss
-    mined_fraction: float = 0.0  # classifier: share of samples from mined poses (regrasp_tamp.hard_examples)
+    mined_fraction: float = 0.0  # classifier: share of samples from mined poses (regrasp_tamp.learning.hard_examples)
     init: str | None = None  # weights to start from (fine-tuning), e.g. models/classifier.pt
 
 
@@ -206,7 +206,7 @@ def _mined(info: dict) -> str:
     if not info.get("mined_from"):
         return ""
     return (f",\n  plus the sampler's own kept proposals on it, labelled by the oracle: `regrasp mine --data "
-            f"{info['mined_from']} --out {info['train_data']}` (regrasp_tamp/hard_examples.py)")
+            f"{info['mined_from']} --out {info['train_data']}` (regrasp_tamp/learning/hard_examples.py)")
 
 
 def _options(tc: dict) -> str:

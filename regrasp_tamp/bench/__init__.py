@@ -1,0 +1,1 @@
+"""The regrasp benchmark: its generated scenes (`scene_gen`) and the run over them (`benchmark`)."""

@@ -1,0 +1,145 @@
+"""Hard examples for the stability classifier: the sampler's own kept proposals, labelled by physics.
+
+    regrasp mine --data data/train --out data/train_mined [--models DIR] [--workers 2]
+
+The classifier is accurate on the dataset's poses (drops, perturbations, sunk and lifted copies),
+yet about half the poses it keeps after CEM are unstable: CEM and the threshold select exactly the
+poses where it is wrong. This stage runs the learned sampler on every training pair (the object as
+the batch maker shows it: a partial view in a resting orientation, yawed), labels a random dozen
+of the proposals it keeps (score above 0.8) per call with the PyBullet oracle, and writes a
+dataset folder in the usual format whose shards are the original poses plus these (source
+"mined"). `regrasp train classifier --data OUT --mined-fraction F --init models/classifier_base.pt`
+then fine-tunes on both (docs/placement.md).
+Resumable: a pair whose mined shard exists is skipped.
+"""
+
+from __future__ import annotations
+
+import shutil
+import zlib
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.physics.bullet import bullet_oracle
+from regrasp_tamp.placement.batches import Augmentation, BatchMaker
+from regrasp_tamp.placement.data import GROUND, REASONS, SOURCES, PairData, PlacementDataset, write_manifest
+
+MINED = SOURCES.index("mined")
+
+
+@dataclass(frozen=True)
+class MiningConfig:
+    num_samples: int = 64  # proposals per sampler call
+    rounds: int = 2  # sampler calls per pair, each with a fresh view, orientation and yaw
+    kept_per_round: int = 12  # labelled poses per call, drawn from those scoring above `threshold`
+    threshold: float = 0.8  # the planner's and the evaluation's threshold
+    point_noise_m: float = 0.002
+    input_turns: int = 1  # the sampler's input turns (the planner shows the object in 6)
+    clearance_check: bool = True  # False: the classifier alone judges (how the first round was mined)
+    seed: int = 0
+
+
+def mine_pair(sampler, dataset: PlacementDataset, key: str, config: MiningConfig = MiningConfig()) -> PairData:
+    """The labelled hard poses X_SO of one pair (all of source "mined")."""
+    pair = dataset.pair(key)
+    rng = np.random.default_rng([config.seed, zlib.crc32(key.encode())])
+    maker = BatchMaker(dataset, seed=int(rng.integers(2**31)),
+                       augmentation=Augmentation(point_noise_m=config.point_noise_m))
+    obj = get_asset(pair.object_name)
+    support = None if pair.support_name == GROUND else get_asset(pair.support_name)
+    poses, stable, reasons, contacts = [], [], [], []
+    for _ in range(config.rounds):
+        f = maker.frames(pair.object_name, pair.support_name, 1024, 1024)
+        out = sampler.sample(f.object_xyz, f.support_xyz, num_samples=config.num_samples,
+                             threshold=config.threshold, seed=int(rng.integers(2**31)))
+        chosen = out.poses[rng.permutation(len(out.poses))[:config.kept_per_round]]
+        for T in chosen:  # T maps the centred object cloud onto the centred support cloud
+            X_SO = np.linalg.inv(f.left) @ T @ np.linalg.inv(f.right)
+            result = bullet_oracle().check(obj, support, X_SO)
+            poses.append(X_SO)
+            stable.append(result.stable)
+            reasons.append(REASONS.index(result.reason))
+            contacts.append(result.contacts_S if result.stable else np.zeros((0, 3)))
+    offsets = np.concatenate([[0], np.cumsum([len(c) for c in contacts])]).astype(np.int32)
+    return PairData(pair.object_name, pair.support_name, np.array(poses).reshape(-1, 4, 4),
+                    np.array(stable, dtype=bool), np.array(reasons, dtype=np.int8),
+                    np.full(len(poses), MINED, dtype=np.int8),
+                    np.concatenate(contacts).reshape(-1, 3) if contacts else np.zeros((0, 3)), offsets)
+
+
+def merged(a: PairData, b: PairData) -> PairData:
+    """The poses of `a` followed by those of `b` (same pair)."""
+    offsets = np.concatenate([a.contact_offsets, b.contact_offsets[1:] + a.contact_offsets[-1]])
+    return PairData(a.object_name, a.support_name, np.concatenate([a.X_SO, b.X_SO]),
+                    np.concatenate([a.stable, b.stable]), np.concatenate([a.reason, b.reason]),
+                    np.concatenate([a.source, b.source]), np.concatenate([a.contacts, b.contacts]), offsets)
+
+
+_worker: dict = {}
+
+
+def mining_sampler(models_dir: str | None, config: MiningConfig):
+    """The learned sampler that mines: the weights in `models_dir` (default the shipped ones), shown
+    the object in `config.input_turns`, with or without its clearance check."""
+    from regrasp_tamp.placement.clearance import ClearanceConfig
+    from regrasp_tamp.placement.sampler import PlacementSampler
+
+    sampler = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
+    if not config.clearance_check:
+        sampler = sampler.with_clearance(ClearanceConfig(max_depth_m=None))
+    return sampler.with_input_turns(config.input_turns)
+
+
+def _init_worker(models_dir: str | None, data: str, config: MiningConfig) -> None:
+    import torch
+
+    torch.set_num_threads(1)
+    _worker["sampler"] = mining_sampler(models_dir, config)
+    _worker["dataset"] = PlacementDataset(data)
+
+
+def _job(key: str, config: MiningConfig, shard: Path) -> tuple[str, int, int]:
+    mined = mine_pair(_worker["sampler"], _worker["dataset"], key, config)
+    mined.save(shard)
+    return key, len(mined), int(mined.stable.sum())
+
+
+def mine_dataset(data: str | Path, out: str | Path, *, models_dir: str | None = None, workers: int = 2,
+                 limit: int | None = None, config: MiningConfig = MiningConfig()) -> dict:
+    """Mine every pair of the dataset at `data` (or the first `limit`) into the folder `out`."""
+    data, out = Path(data), Path(out)
+    source = PlacementDataset(data)
+    if out.resolve() == data.resolve():
+        raise ValueError(f"{out}: mine into a new folder, not into the source dataset")
+    (out / "mined").mkdir(parents=True, exist_ok=True)
+    (out / "shards").mkdir(exist_ok=True)
+    keys = source.pairs[:limit] if limit else source.pairs
+    todo = [k for k in keys if not (out / "mined" / f"{k}.npz").exists()]
+    bar = tqdm(total=len(keys), initial=len(keys) - len(todo), desc="mine", unit="pair")
+    with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
+                             initargs=(models_dir, str(data), config)) as pool:
+        futures = [pool.submit(_job, k, config, out / "mined" / f"{k}.npz") for k in todo]
+        for future in as_completed(futures):
+            key, n, n_stable = future.result()
+            bar.set_postfix(last=f"{key}: {n_stable}/{n} stable")
+            bar.update()
+    bar.close()
+    shutil.copyfile(data / "clouds.npz", out / "clouds.npz")
+    manifest = {**source.manifest, "mined_from": str(data), "mining": config.__dict__, "pairs": {}}
+    totals = {"mined": 0, "mined_stable": 0}
+    for key in keys:
+        mined = PairData.load(out / "mined" / f"{key}.npz")
+        both = merged(source.pair(key), mined)
+        both.save(out / "shards" / f"{key}.npz")
+        manifest["pairs"][key] = {"file": f"shards/{key}.npz",
+                                  "counts": {**both.counts(), "mined": len(mined),
+                                             "mined_stable": int(mined.stable.sum())}}
+        totals["mined"] += len(mined)
+        totals["mined_stable"] += int(mined.stable.sum())
+    write_manifest(out, manifest)
+    return {"pairs": len(keys), **totals}

@@ -1,0 +1,163 @@
+"""A second physics process for the planner's checks (the planner itself runs in one
+thread): every second tilted drop of `BulletOracle.recovers_from_tilt` (`tilt_verdicts`),
+and the next candidate's `BulletOracle.rest_pose` while this process checks the current one
+(`in_worker`); a candidate plan's Drake trials (`DrakeOracle.check`, for its aimed picks) while
+this process plans its motions.
+
+PyBullet's trials do not depend on what a process simulated before (each creates its bodies
+afresh), nor Drake's (each runs in a fresh context), so an answer of the second process is the one
+this process would have found, and the plans are the same with the worker, without it, or while it
+is still starting (everything is then simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
+"""
+
+from __future__ import annotations
+
+import atexit
+import functools
+import os
+import pickle
+import select
+import subprocess
+import sys
+from collections.abc import Sequence
+
+import numpy as np
+
+from regrasp_tamp.assets.library import Asset, get_asset
+from regrasp_tamp.physics.bullet import bullet_oracle
+
+_READY = b"ready\n"
+
+
+class _Worker:
+    """The second process, fed numbered, pickled requests on its stdin; usable once it has said it is
+    ready. Replies are kept by number until they are asked for."""
+
+    def __init__(self):
+        self.process = subprocess.Popen([sys.executable, "-m", __name__], stdin=subprocess.PIPE,
+                                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        self.ready = False
+        self.sent = 0
+        self.replies: dict[int, object] = {}
+        atexit.register(self.close)
+
+    def available(self) -> bool:
+        if self.process.poll() is not None:
+            return False
+        if not self.ready and select.select([self.process.stdout], [], [], 0)[0]:
+            self.ready = self.process.stdout.readline() == _READY
+        return self.ready
+
+    def submit(self, request: tuple) -> int:
+        self.sent += 1
+        pickle.dump((self.sent, request), self.process.stdin)
+        self.process.stdin.flush()
+        return self.sent
+
+    def result(self, number: int):
+        while number not in self.replies:
+            replied, value = pickle.load(self.process.stdout)
+            self.replies[replied] = value
+        return self.replies.pop(number)
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            self.process.stdin.close()
+            try:
+                self.process.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+
+
+@functools.cache
+def _worker() -> _Worker | None:
+    if os.environ.get("REGRASP_PHYSICS_WORKER", "1") == "0":
+        return None
+    try:
+        return _Worker()
+    except OSError:
+        return None
+
+
+def start_worker() -> None:
+    """Start the second process now (it takes a few seconds to import), if it is not running."""
+    _worker()
+
+
+def _run(method: str, obj: str, support: str | None, X_SO: np.ndarray, *args):
+    """`bullet_oracle().method(...)` with the assets named; "drake_M": `drake_oracle().M(...)`."""
+    if method.startswith("drake_"):
+        from regrasp_tamp.physics.drake import drake_oracle
+
+        oracle, method = drake_oracle(), method.removeprefix("drake_")
+    else:
+        oracle = bullet_oracle()
+    return getattr(oracle, method)(get_asset(obj), support and get_asset(support), X_SO, *args)
+
+
+class Pending:
+    """An oracle call sent to the worker; `result()` waits for its answer (simulated here instead if
+    the worker has died)."""
+
+    def __init__(self, worker: _Worker, request: tuple):
+        self.worker, self.request = worker, request
+        self.number = worker.submit(request)
+
+    def result(self):
+        try:
+            return self.worker.result(self.number)
+        except (OSError, EOFError, pickle.UnpicklingError):
+            return _run(*self.request)
+
+
+def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, *args) -> Pending | None:
+    """`bullet_oracle().method(obj, support, X_SO, *args)` started in the worker (`recovers_from_tilt`
+    or `rest_pose`; "drake_M": `drake_oracle().M`), or None when the worker is not ready."""
+    worker = _worker()
+    if worker is None or not worker.available():
+        return None
+    try:
+        return Pending(worker, (method, obj.name, support and support.name, X_SO, *args))
+    except OSError:  # the worker has died
+        return None
+
+
+def tilt_verdicts(obj: Asset, support: Asset | None, X_SO: np.ndarray, axes: Sequence[int],
+                  tilt_deg: float) -> dict[int, bool]:
+    """`bullet_oracle().recovers_from_tilt` of the resting pose X_SO for `axes`: all of them, every
+    second one in the worker, when it is ready; else here, in order, up to the first that fails."""
+    remote = {axis: in_worker("recovers_from_tilt", obj, support, X_SO, axis, tilt_deg) for axis in axes[1::2]}
+    remote = {axis: pending for axis, pending in remote.items() if pending is not None}
+    verdicts: dict[int, bool] = {}
+    for axis in axes:
+        if axis not in remote:
+            verdicts[axis] = bullet_oracle().recovers_from_tilt(obj, support, X_SO, axis, tilt_deg)
+            if not remote and not verdicts[axis]:
+                return verdicts
+    verdicts.update({axis: bool(pending.result()) for axis, pending in remote.items()})
+    return {axis: verdicts[axis] for axis in axes}
+
+
+def _serve() -> None:
+    """The worker's loop: a numbered request (method, object, support or None, X_SO, *args) in, the
+    numbered answer out."""
+    replies = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)  # PyBullet prints to stdout: keep it off the replies
+    requests = sys.stdin.buffer
+    bullet_oracle()
+    replies.write(_READY)
+    replies.flush()
+    while True:
+        try:
+            number, request = pickle.load(requests)
+        except EOFError:
+            return
+        pickle.dump((number, _run(*request)), replies)
+        replies.flush()
+
+
+if __name__ == "__main__":
+    _serve()
+
+
+__all__ = ["Pending", "in_worker", "start_worker", "tilt_verdicts"]

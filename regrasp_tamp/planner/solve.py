@@ -1,0 +1,135 @@
+"""`solve_regrasp(scene)`: perceive, search the regrasp graph, return a `Plan`.
+
+Search: `best_first` (default) pops nodes by the number of pick-and-place steps so far, the
+target's moves first at each depth, so the first plan found has the fewest steps the streams
+allow; where the target must be turned onto another resting face first, the key adds the
+placements the faces of its model say are still needed (`TurnOverSteering`); where its goals are
+on supports only, the placements still needed to reach one (`GoalSteering`). `dfs` is the
+paper's depth-first search. Where the streams run dry, the search is repeated with looser grasp
+settings (`_attempts`).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from regrasp_tamp.gripper import grasps_match
+from regrasp_tamp.manip.operations import target_grasp_infeasibility
+from regrasp_tamp.physics.worker import start_worker
+from regrasp_tamp.plan import Node, Plan
+from regrasp_tamp.planner.config import PlannerConfig
+from regrasp_tamp.planner.graph_search import SearchProblem, best_first, dfs
+from regrasp_tamp.planner.models import Sampler, library_models
+from regrasp_tamp.planner.search import RegraspSearch
+from regrasp_tamp.planner.streams import StageTimer
+from regrasp_tamp.scene import Scene
+from regrasp_tamp.sim.perception import observe_scene
+
+
+def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: float = 60.0, seed: int = 0,
+                  config: PlannerConfig | None = None, clouds_W: dict[str, np.ndarray] | None = None) -> Plan:
+    """Plan pick-and-place steps that end with the scene's target held in the target grasp.
+
+    `sampler`: any placement sampler with `sample(object_points, support_points, ...)` (default:
+    the learned one, `make_sampler("learned")`). `clouds_W`: the objects' observed partial clouds in
+    W at their scene poses (default: rendered from the scene's cameras).
+    Planning failures are returned as a `Plan` with `success=False` and a reason.
+    """
+    config = config or PlannerConfig()
+    start = time.perf_counter()
+    deadline = start + time_limit
+    timer = StageTimer()
+    sampler_name = type(sampler).__name__ if sampler is not None else "PlacementSampler"
+
+    def result(success: bool, steps=(), reason: str = "", graph: dict | None = None) -> Plan:
+        timer.seconds["total"] = time.perf_counter() - start
+        return Plan(scene.name, success, tuple(steps), reason, dict(timer.seconds), graph or {},
+                    config.search.algorithm, sampler_name)
+
+    held = scene.held_object
+    if held is not None and held.name == scene.target_object and grasps_match(held.grasp, scene.target_grasp):
+        return result(True, reason="the target is already held in the target grasp")
+    reason = target_grasp_infeasibility(scene)
+    if reason:
+        return result(False, reason=reason)
+    if sampler is None:
+        from regrasp_tamp.placement import make_sampler
+
+        sampler = make_sampler("learned")
+    if config.certification.recovery_tilt_deg > 0.0:
+        start_worker()  # the second physics process starts while the cameras render
+    with timer.time("perception"):
+        observed, clouds_W = observe_scene(scene, clouds_W)
+    models = library_models(scene)
+    graphs, failures = [], 0
+    for attempt in _attempts(config):
+        search = RegraspSearch(scene, sampler, models, attempt, seed, deadline, timer, clouds_W, observed)
+        found = _run(search)
+        graphs.append(_graph(search, found.expanded))
+        failures += found.failures
+        if found.plan is not None:
+            return result(True, found.plan, graph=_sum_graphs(graphs))
+        if time.perf_counter() >= deadline:
+            break
+    graph = _sum_graphs(graphs)
+    if time.perf_counter() >= deadline:
+        why = f"no plan found within the time limit of {time_limit:.0f} s"
+    else:
+        why = (f"the streams ran dry: no reachable sequence of up to {config.search.max_depth} placements "
+               "reaches the target grasp")
+    if failures:
+        why += f" ({failures} candidate plans failed: a placement unstable in Drake, or no arm motion)"
+    return result(False, reason=f"{why}; {graph['nodes']} nodes, {graph['edges']} edges", graph=graph)
+
+
+def _run(search: RegraspSearch):
+    """The search loop its config names, over the search's graph."""
+
+    def reach(node: Node):
+        goal_op = search.goal_operation(node)
+        if goal_op is None:
+            return None, False
+        steps = search.realiser.realise(node, goal_op)
+        return steps, steps is None
+
+    problem = SearchProblem(
+        root=search.root,
+        streams=lambda node: [(target_only, search.children(node, target_only)) for target_only in (True, False)],
+        reach=reach, node_id=lambda node: node.id, alive=search.graph.is_alive, deadline=search.deadline,
+        on_pop=lambda: search.timer.time("search"))
+    if search.config.search.algorithm == "dfs":
+        return dfs(problem, depth=lambda node: node.depth)
+    return best_first(problem, search.priority)
+
+
+def _attempts(config: PlannerConfig) -> list[PlannerConfig]:
+    """The configurations searched in turn while the streams run dry: `config`, then with the arm
+    as close to the table at grasps and placements as `GraspConfig.fallback_table_clearance_m`, then also with
+    picks as far as `fallback_com_offset_m` from the centre of mass."""
+    def looser(base: PlannerConfig, **grasps) -> PlannerConfig:
+        return replace(base, grasps=replace(base.grasps, **grasps))
+
+    grasps = config.grasps
+    out = [config]
+    if grasps.fallback_table_clearance_m is not None and grasps.table_clearance_m is None:
+        out.append(looser(out[-1], table_clearance_m=grasps.fallback_table_clearance_m))
+    wider = grasps.fallback_com_offset_m
+    if wider is not None and wider > grasps.max_com_offset_m:
+        out.append(looser(out[-1], max_com_offset_m=wider))
+    return out
+
+
+def _graph(search: RegraspSearch, expanded: int) -> dict:
+    return {"nodes": len(search.graph.nodes), "edges": len(search.graph.edges), "expanded": expanded,
+            "placement_queries": search.placements.calls, "dropped_edges": len(search.graph.dead)}
+
+
+def _sum_graphs(graphs: list[dict]) -> dict:
+    """The sizes of the graphs searched, added up, and how many were searched."""
+    return {**{k: sum(g[k] for g in graphs) for k in graphs[0]}, "searches": len(graphs)}
+
+
+__all__ = ["solve_regrasp"]
