@@ -305,12 +305,13 @@ def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
     from scipy.spatial import cKDTree
 
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
+    from regrasp_tamp.planner.models import library_models
     from regrasp_tamp.planner.streams import GraspStream, StageTimer
     from regrasp_tamp.sim.perception import observe_scene
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_08.yaml")
     observed, clouds = observe_scene(scene)
-    models = {o.name: o.asset for o in scene.objects}
+    models = library_models(scene)
     X_WO = observed["target"]
     seen_O = cKDTree((clouds["target"] - X_WO[:3, 3]) @ X_WO[:3, :3])
 
@@ -321,7 +322,7 @@ def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
     assert farthest_contact_m(GraspStream(clouds, observed, StageTimer())) < 1e-6
     from_model = GraspStream(clouds, observed, StageTimer(), models, "model")
     assert farthest_contact_m(from_model) > 0.005
-    mesh = get_asset(models["target"]).mesh
+    mesh = models["target"].mesh
     assert all(closes_on(mesh, c.grasp) for c in from_model.candidates("target")[:20])
 
 

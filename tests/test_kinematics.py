@@ -7,7 +7,8 @@ import pytest
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M
-from regrasp_tamp.manip.collision import CollisionWorld, HeldObject, held_object_hulls
+from regrasp_tamp.manip.collision import CollisionWorld, HeldObject
+from regrasp_tamp.manip.held_shapes import held_object_hulls
 from regrasp_tamp.manip.kinematics import (
     PLANNING_Q_LOWER,
     PLANNING_Q_UPPER,
@@ -185,14 +186,14 @@ def test_wrapping_into_the_joint_box_keeps_each_configuration_nearest_the_refere
 def test_the_held_hulls_cuts_are_kept_on_disk_and_cover_every_part_once(tmp_path, monkeypatch):
     """`_hull_cuts` chooses contiguous groups of the ordered parts once, writes them next to the
     asset's model and reads them back after; the groups cover every part exactly once."""
-    from regrasp_tamp.manip import collision
+    from regrasp_tamp.manip import held_shapes
 
-    monkeypatch.setattr(collision, "cache_dir", lambda: tmp_path)
+    monkeypatch.setattr(held_shapes, "cache_dir", lambda: tmp_path)
     asset = next(name for name in ("corkscrew_00", "spoon_05") if len(get_asset(name).parts) > 4)
-    cuts = collision._hull_cuts(asset, 4)
+    cuts = held_shapes._hull_cuts(asset, 4)
     [cached] = list(tmp_path.rglob("held_hulls_*.json"))
     assert len(cuts) == 4 and cuts[0][0] == 0 and cuts[-1][1] == len(get_asset(asset).parts)
     assert all(a[1] == b[0] and a[0] < a[1] for a, b in zip(cuts, cuts[1:]))
     other = [(0, 1), (1, 2), (2, 3), (3, len(get_asset(asset).parts))]
     cached.write_text(json.dumps(other))
-    assert collision._hull_cuts(asset, 4) == other  # read back, not chosen again
+    assert held_shapes._hull_cuts(asset, 4) == other  # read back, not chosen again

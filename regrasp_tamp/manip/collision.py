@@ -5,54 +5,42 @@ objects) is environment. A `CollisionWorld` owns one checker and the rest of the
 
 - the arrangement: object name -> X_WO (4x4), written into the objects' floating-body positions;
 - the finger opening (each finger at half of it);
-- the held object: convex hulls covering its collision pieces (`held_object_hulls`, at most 4: each
-  shape added to a checker costs ~4 ms, a 31-piece spoon would cost 0.1 s per grasp) are added to
-  the gripper's `gripper_base` body with `AddCollisionShapes`, at X_BO = X_BG X_GO from its grasp,
-  and its own floating body is parked far below the table. The hulls contain the exact pieces, so
-  the held object is checked conservatively. Shapes on `gripper_base` inherit that body's filters:
-  they are not checked against the fingers (their joint makes them adjacent), the palm, the flange
-  and `wrist_3` (welded), whose poses relative to the object never change while it is held and are
-  checked once when the grasp itself is checked (see `operations.py`); they are checked against
-  the rest of the arm and the whole environment.
+- the held object: convex hulls covering its collision pieces (`held_shapes.held_object_hulls`)
+  are added to the gripper's `gripper_base` body with `AddCollisionShapes`, at X_BO = X_BG X_GO
+  from its grasp, and its own floating body is parked far below the table. Shapes on
+  `gripper_base` inherit that body's filters: they are not checked against the fingers (their
+  joint makes them adjacent), the palm, the flange and `wrist_3` (welded), whose poses relative to
+  the object never change while it is held and are checked once when the grasp itself is checked
+  (see `operations.py`); they are checked against the rest of the arm and the whole environment.
 
 Arm configurations `q` are the 6 UR5 joint angles; `full_q` adds the rest of the plant's positions.
 Dense checks sample a joint-space segment so that no point of the robot or of the held object moves
-more than `step_m` between samples (a bound from `sweep_radii`, see there).
+more than `step_m` between samples (a bound from `sweep_radii`, see there; `dense.py`).
 """
 
 from __future__ import annotations
 
-import functools
-import json
-import os
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
-import trimesh
-from pydrake.common import MemoryFile
 from pydrake.common.eigen_geometry import Quaternion
-from pydrake.geometry import Box, Convex, InMemoryMesh, Mesh
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.tree import BodyIndex
 from pydrake.planning import BodyShapeDescription, SceneGraphCollisionChecker
-from scipy.spatial import ConvexHull
 
-from regrasp_tamp.assets.library import LIBRARY_VERSION, asset_sdf, get_asset
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
-from regrasp_tamp.paths import SDF_DIR, cache_dir
+from regrasp_tamp.manip.dense import compute_sweep_radii, first_collision_certified
+from regrasp_tamp.manip.held_shapes import convex_shape, held_object_hulls
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.sim.robot import ARM_JOINTS, ur5_dh_forward_kinematics
 from regrasp_tamp.sim.station import GRIPPER_JOINTS, Station, StationConfig, build_station
 
 Arrangement = Mapping[str, np.ndarray]  # scene object name -> X_WO (4x4)
 PLANNING_STATION_CONFIG = StationConfig(time_step=0.0, cameras=False)
-PROBE_PARKED_P_WO = np.array([0.0, 0.0, -20.0])  # the probe's objects absent from an arrangement
 PARKED_P_WO = np.array([0.0, 0.0, -10.0])  # where a held (or hidden) object's own body waits
 HELD_GROUP = "held_object"
-HELD_MAX_HULLS = 4
-HULL_CUTS_VERSION = 1  # of `_hull_cuts`' cached answers: raise it when the cuts are chosen differently
 DEFAULT_STEP_M = 0.001
 TABLE_BODY = "table_top"  # the table's body in the station (and its name in `Contact`s)
 
@@ -83,76 +71,6 @@ class _State:
     held: HeldObject | None
     attached: bool
     parked: frozenset[str]
-
-
-def _shape_points(shape) -> np.ndarray:
-    """Vertices (N, 3) of a shape's bounding polytope in its own frame."""
-    if isinstance(shape, Box):
-        half = 0.5 * np.asarray(shape.size())
-        return np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
-    if isinstance(shape, (Mesh, Convex)):
-        hull = shape.GetConvexHull()
-        return np.array([hull.vertex(i) for i in range(hull.num_vertices())])
-    raise TypeError(f"no bounding points for shape {type(shape).__name__}")
-
-
-@functools.cache
-def held_object_hulls(asset_name: str, max_hulls: int = HELD_MAX_HULLS) -> tuple[trimesh.Trimesh, ...]:
-    """At most `max_hulls` convex hulls (in O) covering the asset's convex parts.
-
-    The parts are ordered along the asset's longest extent and cut into contiguous groups; the cuts
-    minimise the total hull volume (`_hull_cuts`, cached on disk with the asset's model).
-    """
-    parts = [p.mesh for p in get_asset(asset_name).parts]
-    if len(parts) <= max_hulls:
-        return tuple(trimesh.convex.convex_hull(p.vertices) for p in parts)
-    order = _along_longest_extent(parts)
-    return tuple(trimesh.convex.convex_hull(np.concatenate([parts[k].vertices for k in order[i:j]]))
-                 for i, j in _hull_cuts(asset_name, max_hulls))
-
-
-def _along_longest_extent(parts: list[trimesh.Trimesh]) -> np.ndarray:
-    vertices = np.concatenate([p.vertices for p in parts])
-    axis = int(np.argmax(vertices.max(0) - vertices.min(0)))
-    return np.argsort([p.vertices[:, axis].mean() for p in parts])
-
-
-def _hull_cuts(asset_name: str, max_hulls: int) -> list[tuple[int, int]]:
-    """The groups (i, j) of the ordered parts order[i:j] whose hulls have the least total volume
-    (dynamic programming over every contiguous group's hull; 0.1-0.6 s, so kept in the cache)."""
-    path = cache_dir() / LIBRARY_VERSION / asset_name / f"held_hulls_v{HULL_CUTS_VERSION}_{max_hulls}.json"
-    if path.exists():
-        return [tuple(group) for group in json.loads(path.read_text())]
-    parts = [p.mesh for p in get_asset(asset_name).parts]
-    order = _along_longest_extent(parts)
-    n = len(parts)
-    points = [np.concatenate([parts[k].vertices for k in order[i:]]) for i in range(n)]
-    sizes = np.cumsum([0] + [len(parts[k].vertices) for k in order])
-    volume = {(i, j): ConvexHull(points[i][:sizes[j] - sizes[i]]).volume for i in range(n) for j in range(i + 1, n + 1)}
-    cost = np.full((max_hulls + 1, n + 1), np.inf)
-    cut = np.zeros((max_hulls + 1, n + 1), dtype=int)
-    cost[0, 0] = 0.0
-    for k in range(1, max_hulls + 1):
-        for j in range(1, n + 1):
-            for i in range(k - 1, j):
-                c = cost[k - 1, i] + volume[i, j]
-                if c < cost[k, j]:
-                    cost[k, j], cut[k, j] = c, i
-    groups, j = [], n
-    for k in range(max_hulls, 0, -1):
-        groups.append((int(cut[k, j]), j))
-        j = int(cut[k, j])
-    groups.reverse()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".tmp{os.getpid()}")
-    tmp.write_text(json.dumps(groups))
-    tmp.replace(path)
-    return groups
-
-
-def _convex_shape(mesh: trimesh.Trimesh, label: str) -> Convex:
-    text = trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_texture=False)
-    return Convex(InMemoryMesh(mesh_file=MemoryFile(text, ".obj", label)))
 
 
 class CollisionWorld:
@@ -293,7 +211,7 @@ class CollisionWorld:
         if attached and not same:
             X_BO = RigidTransform(self.X_BG @ np.linalg.inv(X_OG_from_grasp(held.grasp)))
             asset = self._object_assets[held.name]
-            shapes = [BodyShapeDescription(_convex_shape(h, f"{asset}_{i}"), X_BO, self.plant.GetModelInstanceName(
+            shapes = [BodyShapeDescription(convex_shape(h, f"{asset}_{i}"), X_BO, self.plant.GetModelInstanceName(
                 self.gripper), "gripper_base") for i, h in enumerate(held_object_hulls(asset))]
             if self.checker.AddCollisionShapes(HELD_GROUP, shapes) != len(shapes):
                 raise RuntimeError(f"could not attach the collision shapes of '{held.name}' to the gripper")
@@ -422,45 +340,14 @@ class CollisionWorld:
         key = None if held is None else (held.name, held.grasp.p_Op.tobytes(), held.grasp.p_Oq.tobytes(),
                                          held.grasp.d_O.tobytes())
         if key not in self._radii:
-            self._radii[key] = self._compute_sweep_radii()
+            held_vertices_B = None
+            if held is not None:
+                X_BO = self.X_BG @ np.linalg.inv(X_OG_from_grasp(held.grasp))
+                vertices_O = np.concatenate([h.vertices for h in held_object_hulls(self._object_assets[held.name])])
+                held_vertices_B = vertices_O @ X_BO[:3, :3].T + X_BO[:3, 3]
+            self._radii[key] = compute_sweep_radii(self.checker, self.arm, self.gripper, self.gripper_base,
+                                                   held_vertices_B)
         return self._radii[key]
-
-    def _compute_sweep_radii(self) -> np.ndarray:
-        plant = self.plant
-        inspector = self.checker.model().scene_graph().model_inspector()
-        joints = [plant.GetJointByName(j, self.arm) for j in ARM_JOINTS]
-        chain = [j.child_body() for j in joints]
-        context = plant.CreateDefaultContext()
-        robot_bodies = [plant.get_body(b) for m in (self.arm, self.gripper) for b in plant.GetBodyIndices(m)]
-        static = {int(b.index()) for b in plant.GetBodiesWeldedTo(joints[0].parent_body())}
-        distal = [b for b in robot_bodies if b not in chain and int(b.index()) not in static]
-        rho, link = np.zeros(6), np.zeros(6)
-        for i, joint in enumerate(joints):
-            origin_B = joint.frame_on_child().GetFixedPoseInBodyFrame().translation()
-            bodies = [chain[i]] + (distal if i == 5 else [])
-            points = []
-            for opening in (0.0, GRIPPER_MAX_OPENING_M):
-                plant.SetPositions(context, self.gripper, np.full(2, opening / 2))
-                for body in bodies:
-                    X_CB = plant.CalcRelativeTransform(context, chain[i].body_frame(), body.body_frame()).GetAsMatrix4()
-                    for g in plant.GetCollisionGeometriesForBody(body):
-                        X_BGeo = inspector.GetPoseInFrame(g).GetAsMatrix4()
-                        pts = _shape_points(inspector.GetShape(g))
-                        points.append(pts @ (X_CB @ X_BGeo)[:3, :3].T + (X_CB @ X_BGeo)[:3, 3])
-                if i == 5 and self.held is not None:
-                    X_CB = plant.CalcRelativeTransform(context, chain[i].body_frame(), self.gripper_base.body_frame())
-                    X_CO = X_CB.GetAsMatrix4() @ self.X_BG @ np.linalg.inv(X_OG_from_grasp(self.held.grasp))
-                    verts = np.concatenate([h.vertices for h in held_object_hulls(self._object_assets[self.held.name])])
-                    points.append(verts @ X_CO[:3, :3].T + X_CO[:3, 3])
-            rho[i] = np.max(np.linalg.norm(np.concatenate(points) - origin_B, axis=1))
-            if i < 5:
-                next_B = joints[i + 1].frame_on_parent().GetFixedPoseInBodyFrame().translation()
-                link[i] = np.linalg.norm(next_B - origin_B)
-        radii = np.zeros(6)
-        radii[5] = rho[5]
-        for i in range(4, -1, -1):
-            radii[i] = max(rho[i], link[i] + radii[i + 1])
-        return radii
 
     def segment_samples(self, q_a: np.ndarray, q_b: np.ndarray, step_m: float = DEFAULT_STEP_M) -> np.ndarray:
         """Configurations from q_a to q_b (both included) no robot point moving more than step_m apart."""
@@ -490,83 +377,9 @@ class CollisionWorld:
         return int(bad[0]) if len(bad) else None
 
     def first_collision_certified(self, qs: np.ndarray, influence_m: float = 0.05) -> int | None:
-        """Same answer as `first_collision` for the rows of qs, with fewer queries (conservative advancement).
-
-        At a checked row k the checker's clearance gives the distance d of every robot body pair
-        (robot-environment and robot-robot) within `influence_m`. A later row j is certified free
-        without a query while, for every such pair, the joints between its two bodies move its
-        points by less than d (bound: sum over those joints of r_i |q_j,i - q_k,i|, r = `sweep_radii`)
-        and all joints together by less than `influence_m`; rows that are not certified are queried.
-        """
-        qs = np.asarray(qs, float)
-        n = len(qs)
-        if n == 0:
-            return None
-        travel = np.vstack([np.zeros(6), np.cumsum(np.abs(np.diff(qs, axis=0)), axis=0)]) * self.sweep_radii()
-        # cumulative[lo][hi]: how far points move through joints lo+1..hi (1-based), row by row
-        cumulative = {(lo, hi): travel[:, lo:hi].sum(axis=1) for lo in range(7) for hi in range(lo + 1, 7)}
-        k = 0
-        while k < n:
-            if not self.is_collision_free(qs[k]):
-                return k
-            clearance = self.checker.CalcRobotClearance(self.full_q(qs[k]), influence_distance=influence_m)
-            whole = cumulative[0, 6]
-            reach = int(np.searchsorted(whole, whole[k] + influence_m, side="left"))
-            depth = self._depth
-            for a, b, d in zip(clearance.robot_indices(), clearance.other_indices(), clearance.distances()):
-                lo, hi = sorted((depth[int(a)], depth[int(b)]))
-                if lo < hi:  # bodies with no joint between them never move relative to each other
-                    pair = cumulative[lo, hi]
-                    reach = min(reach, int(np.searchsorted(pair, pair[k] + d, side="left")))
-            k = max(reach, k + 1)
-        return None
-
-
-class GripperProbe:
-    """The gripper alone (open, or at a given opening), as a free body, among the scene's table and
-    objects (a Drake SceneGraph of the same shapes the collision checker uses): does it meet any of
-    them with G at X_WG? The gripper's shape is the same in every arm configuration (and when G is
-    flipped), so a grasp whose gripper collides can be rejected without IK."""
-
-    def __init__(self, scene: Scene, opening_m: float):
-        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
-        from pydrake.planning import RobotDiagramBuilder
-
-        builder = RobotDiagramBuilder(time_step=0.0)
-        plant, parser = builder.plant(), builder.parser()
-        parser.SetAutoRenaming(True)
-        gripper = parser.AddModels(str(SDF_DIR / "gripper.sdf"))[0]
-        table = parser.AddModels(str(SDF_DIR / "table.sdf"))[0]
-        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(TABLE_BODY, table), RigidTransform(scene.X_WT))
-        models = {o.name: (parser.AddModels(str(asset_sdf(get_asset(o.asset))))[0], o.asset) for o in scene.objects}
-        plant.Finalize()
-        self._diagram = builder.Build()
-        self._plant = plant
-        self._bodies = {name: plant.GetBodyByName(asset, model) for name, (model, asset) in models.items()}
-        environment = GeometrySet()
-        for body in [plant.GetBodyByName(TABLE_BODY, table), *self._bodies.values()]:
-            environment.Add(plant.GetCollisionGeometriesForBody(body))
-        self._diagram.scene_graph().collision_filter_manager().Apply(
-            CollisionFilterDeclaration().ExcludeWithin(environment))  # only the gripper's contacts count
-        self._context = self._diagram.CreateDefaultContext()
-        self._plant_context = plant.GetMyContextFromRoot(self._context)
-        self._scene_graph_context = self._diagram.scene_graph().GetMyContextFromRoot(self._context)
-        self._fingers = [plant.GetJointByName(joint, gripper) for joint in GRIPPER_JOINTS]
-        self._opening_m = opening_m
-        self._base = plant.GetBodyByName("gripper_base", gripper)
-        X_BG = plant.GetFrameByName("grasp_frame", gripper).GetFixedPoseInBodyFrame().GetAsMatrix4()
-        self._X_GB = np.linalg.inv(X_BG)
-
-    def collides(self, X_WG: np.ndarray, arrangement: Mapping[str, np.ndarray], opening_m: float | None = None) -> bool:
-        """Does the gripper with G at X_WG (fingers at `opening_m`, default the open hand) meet the
-        table or an object of `arrangement` (name -> X_WO; the others are away)?"""
-        plant, context = self._plant, self._plant_context
-        for joint in self._fingers:
-            joint.set_translation(context, 0.5 * (self._opening_m if opening_m is None else opening_m))
-        plant.SetFreeBodyPose(context, self._base, RigidTransform(X_WG @ self._X_GB))
-        for name, body in self._bodies.items():
-            X_WO = arrangement.get(name)
-            plant.SetFreeBodyPose(context, body, RigidTransform(PROBE_PARKED_P_WO) if X_WO is None
-                                  else RigidTransform(np.asarray(X_WO, float)))
-        query = self._diagram.scene_graph().get_query_output_port().Eval(self._scene_graph_context)
-        return query.HasCollisions()
+        """Same answer as `first_collision` for the rows of qs, with fewer queries
+        (`dense.first_collision_certified`: conservative advancement)."""
+        return first_collision_certified(
+            qs, self.is_collision_free,
+            lambda q, influence: self.checker.CalcRobotClearance(self.full_q(q), influence_distance=influence),
+            self.sweep_radii(), self._depth, influence_m)

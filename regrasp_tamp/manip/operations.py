@@ -31,8 +31,9 @@ import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, GripperGeometry, X_OG_from_grasp, X_OGs_from_grasps
-from regrasp_tamp.manip.collision import DEFAULT_STEP_M, TABLE_BODY, CollisionWorld, GripperProbe, HeldObject
+from regrasp_tamp.manip.collision import DEFAULT_STEP_M, TABLE_BODY, CollisionWorld, HeldObject
 from regrasp_tamp.manip.grasp_synthesis import GraspCandidate
+from regrasp_tamp.manip.gripper_probe import GripperProbe
 from regrasp_tamp.manip.kinematics import ArmIK, IkFailure, IkResult
 from regrasp_tamp.scene import Grasp, Scene
 

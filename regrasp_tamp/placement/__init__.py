@@ -9,7 +9,7 @@ import importlib
 SAMPLERS = ("learned", "random", "heuristic")
 PLANNER_INPUT_TURNS = 6  # the planner needs placements in new orientations (see sampler.INPUT_TURNS)
 # Torch threads of the planner's sampler. Two on an idle 2-core machine save 0.5-1.4 s of a scene's
-# sampling (twentieth session), but the sums come out in another order: the plans can differ from
+# sampling, but the sums come out in another order: the plans can differ from
 # one thread's (bench_11 lost its 7-step plan in 60 s), and beside another job two threads are slower.
 PLANNER_THREADS = 1
 _EXPORTS = {"HeuristicSampler": "baselines", "RandomSampler": "baselines", "CEMConfig": "cem",
@@ -26,8 +26,8 @@ def _planner_cem():
 
 def _planner_clearance():
     """No clearance check: the planner settles every proposal against the object models itself
-    (contact.settle), and the cloud-based check cost it planned scenes in the sixteenth session's
-    A/B (docs/planner.md: it takes poses leaning on a mug's inner wall for poses inside the wall)."""
+    (contact.settle), and the cloud-based check cost it planned scenes in an A/B run
+    (docs/planner.md: it takes poses leaning on a mug's inner wall for poses inside the wall)."""
     from regrasp_tamp.placement.clearance import ClearanceConfig
 
     return ClearanceConfig(max_depth_m=None)
