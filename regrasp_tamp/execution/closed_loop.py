@@ -140,7 +140,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
                         config: ExecutionConfig | None = None) -> ClosedLoopExecution:
     """Run `plan`, re-aiming picks after placements that drift more than `REAIM_TOL` and re-planning
     (with `sampler`, `time_limit` per re-plan) when that fails after a larger drift. Without
-    `reaim`, the run stops only for the larger drifts and re-plans; with `max_replans=0` too, it is the open-loop run."""
+    `reaim`, the run stops only for the larger drifts and re-plans; with `max_replans=0` too, it is
+    the open-loop run."""
     config = config or ExecutionConfig()
     stop_m, stop_deg = REAIM_TOL if reaim else (config.grasp_tol_m, config.grasp_tol_deg)
     watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, stop_m),

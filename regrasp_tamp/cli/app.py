@@ -1,0 +1,168 @@
+"""The `regrasp` command line: the parser and `main`. Each subcommand imports what it needs when it runs."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from regrasp_tamp.cli.common import DEFAULT_SCENE, PLANNER_HELP, THREADS_HELP
+from regrasp_tamp.cli.learning import cmd_assets, cmd_check_placement, cmd_datagen, cmd_eval, cmd_mine, cmd_train
+from regrasp_tamp.cli.planning import cmd_bench, cmd_demo, cmd_grasps, cmd_scene, cmd_solve
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="regrasp", description="Regrasp planning by learning to place, on Drake.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("assets", help="list the object and support library")
+    p.add_argument("--json", action="store_true", help="print a JSON list")
+    p.add_argument("--kind", choices=("object", "support"))
+    p.add_argument("--split", choices=("train", "test"))
+    p.set_defaults(func=cmd_assets)
+
+    p = sub.add_parser("scene", help="load a scene into the Drake station and summarise it")
+    p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--html", metavar="OUT", help="write the MeshCat scene (with point clouds) as HTML")
+    p.add_argument("--clouds", action="store_true", help="also render the cameras and count cloud points")
+    p.add_argument("--port", type=int, help="serve MeshCat live on this port")
+    p.set_defaults(func=cmd_scene)
+
+    p = sub.add_parser("datagen", help="generate the physics-labelled placement dataset, or summarise one")
+    p.add_argument("--split", choices=("train", "test"), default="train")
+    p.add_argument("--out", metavar="DIR", help="dataset folder (resumes if it exists)")
+    p.add_argument("--workers", type=int, default=2, help="parallel worker processes (default 2)")
+    p.add_argument("--limit", type=int, metavar="K", help="only the first K pairs (quick runs)")
+    p.add_argument("--stride", type=int, default=1, metavar="S", help="every S-th pair only (a spread subset)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--stats", metavar="DIR", help="print counts per pair and label of an existing dataset")
+    p.add_argument("--json", action="store_true", help="with --stats: print JSON")
+    p.set_defaults(func=cmd_datagen)
+
+    p = sub.add_parser("check-placement", help="run the stability oracle on one pose")
+    p.add_argument("object", help="object asset name, e.g. spoon_00")
+    p.add_argument("support", help="support asset name, or 'ground'")
+    p.add_argument("--pose", required=True, help="'x y z roll pitch yaw' of the object in the support frame (m, deg)")
+    p.add_argument("--engine", choices=("bullet", "drake"), default="bullet")
+    p.add_argument("--randomise", type=int, metavar="SEED", help="randomise the dynamics with this seed")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_check_placement)
+
+    p = sub.add_parser("train", help="train the proposal generator or the stability classifier")
+    p.add_argument("kind", choices=("proposal", "classifier"))
+    p.add_argument("--data", required=True, metavar="DIR", help="training dataset (regrasp datagen --split train)")
+    p.add_argument("--test-data", metavar="DIR", help="held-out dataset for the model card's metrics")
+    p.add_argument("--out", help="weights file (default models/KIND.pt; checkpoint and card beside it)")
+    p.add_argument("--steps", type=int, default=20000)
+    p.add_argument("--minutes", type=float, default=120.0, help="wall-time budget (default 120)")
+    p.add_argument("--batch", type=int, help="batch size (default 8 proposal, 32 classifier)")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--checkpoint-every", type=int, default=200)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--losses", choices=("stable", "stable+contact", "stable+contact+offset", "all"), default="all",
+                   help="classifier loss terms (the paper's Table A1 ablation; default all, with the variance term)")
+    p.add_argument("--learning-rate", type=float, default=1e-3)
+    p.add_argument("--init", metavar="WEIGHTS.pt", help="start from these weights (fine-tuning)")
+    p.add_argument("--mined-fraction", type=float, default=0.0,
+                   help="classifier: share of each batch drawn from mined hard poses (data from `regrasp mine`)")
+    p.set_defaults(func=cmd_train)
+
+    p = sub.add_parser("mine", help="label the sampler's own kept proposals on a dataset (hard examples)")
+    p.add_argument("--data", required=True, metavar="DIR", help="source dataset (regrasp datagen --split train)")
+    p.add_argument("--out", required=True, metavar="DIR", help="new dataset folder: source poses + mined ones")
+    p.add_argument("--models", metavar="DIR", help="sampler weights (default models/)")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--limit", type=int, help="first N pairs only (quick checks)")
+    p.add_argument("--rounds", type=int, default=2, help="sampler calls per pair (default 2)")
+    p.add_argument("--input-turns", type=int, default=1, help="turns of the object shown to the sampler (planner: 6)")
+    p.add_argument("--no-clearance", action="store_true",
+                   help="the classifier alone keeps proposals, without the clearance check (the first round's setting)")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=cmd_mine)
+
+    p = sub.add_parser("solve", help="plan a regrasp for a scene")
+    p.add_argument("scene", help="scene YAML")
+    p.add_argument("--json", metavar="PLAN.json", help="write the plan as JSON")
+    p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan (or of its execution)")
+    p.add_argument("--execute", action="store_true",
+                   help="also execute the plan in Drake's physics (exit code 1 if the execution fails)")
+    p.add_argument("--closed-loop", action="store_true",
+                   help="also execute closed loop: re-plan from the real state after a placement drifts")
+    p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned",
+                   help="placement sampler (default learned)")
+    p.add_argument("--search", choices=("best_first", "dfs"), default="best_first")
+    p.add_argument("--drake-check", action="store_true",
+                   help="also judge a candidate plan's placements in Drake's physics (~1 s each) before accepting it")
+    p.add_argument("--time-limit", type=float, default=60.0, help="planning time limit in seconds (default 60)")
+    p.add_argument("--planner", action="append", metavar="SECTION.FIELD=VALUE", help=PLANNER_HELP)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
+    p.set_defaults(func=cmd_solve)
+
+    p = sub.add_parser("bench", help="benchmarks: `bench regrasp` plans the held-out benchmark scenes")
+    p.add_argument("which", choices=("regrasp",))
+    p.add_argument("--scenes", type=int, default=30, help="the first N benchmark scenes (default 30)")
+    p.add_argument("--methods", default="learned,random", help="samplers, comma-separated (default learned,random)")
+    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--execute", action="store_true", help="also execute every plan in simulation")
+    p.add_argument("--drake-check", action="store_true", help="planner option: judge plans' placements in Drake")
+    p.add_argument("--closed-loop", action="store_true",
+                   help="also execute closed loop: re-plan from the real state after a placement drifts")
+    p.add_argument("--planner", action="append", metavar="SECTION.FIELD=VALUE", help=PLANNER_HELP)
+    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
+    p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("eval", help="evaluations: `eval placement` scores samplers on held-out pairs")
+    p.add_argument("which", choices=("placement",))
+    p.add_argument("--split", choices=("train", "test"), default="test")
+    p.add_argument("--data", metavar="DIR", help="dataset folder (default data/SPLIT)")
+    p.add_argument("--methods", default="learned,random,heuristic,analytic",
+                   help="comma-separated: learned, learned-no-clearance, learned-no-cem, learned-paper-cem, "
+                        "learned-turns, random, heuristic, analytic")
+    p.add_argument("--limit", type=int, metavar="N", help="only the first N pairs")
+    p.add_argument("--point-noise-mm", type=float, default=0.0, help="Gaussian noise on both clouds (mm)")
+    p.add_argument("--mask-error-mm", type=float, default=0.0,
+                   help="segmentation error on both clouds: > 0 grows the masks, < 0 shrinks them (mm)")
+    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT")
+    p.set_defaults(func=cmd_eval)
+
+    p = sub.add_parser("demo", help="run the main job on the default scene and write an HTML replay")
+    p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
+    p.add_argument("--html", default="out/demo.html", help="where to write the replay (default out/demo.html)")
+    p.add_argument("--port", type=int, default=7000, help="MeshCat port (default 7000)")
+    p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned")
+    p.add_argument("--time-limit", type=float, default=60.0, help="per planning attempt (default 60 s)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--no-execute", dest="execute", action="store_false", help="plan and replay only")
+    p.add_argument("--open-loop", action="store_true", help="execute the plan as planned, without re-aims and re-plans")
+    p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
+    p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
+    p.add_argument("scene", help="scene YAML")
+    p.add_argument("--object", required=True, help="scene object name")
+    p.add_argument("--json", action="store_true", help="print the grasps as JSON")
+    p.add_argument("--html", metavar="OUT", help="write a MeshCat view of the grasps as HTML")
+    p.add_argument("--max", type=int, default=10, help="stop after this many valid grasps (default 10)")
+    p.add_argument("--friction", type=float, default=0.5, help="friction coefficient (default 0.5)")
+    p.add_argument("--points", type=int, default=4096, help="cloud size after downsampling (default 4096)")
+    p.add_argument("--camera-scale", type=int, default=2, help="camera resolution factor (default 2)")
+    p.add_argument("--all-approaches", action="store_true",
+                   help="list every valid approach of a contact pair (default: the best one per pair)")
+    p.set_defaults(func=cmd_grasps)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, KeyError, FileNotFoundError, RuntimeError) as err:
+        message = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        print(f"regrasp {args.command}: error: {message}", file=sys.stderr)
+        return 2

@@ -1,0 +1,127 @@
+"""The library and placement-learning subcommands: assets, datagen, check-placement, train, mine, eval."""
+
+from __future__ import annotations
+
+import sys
+
+from regrasp_tamp.cli.common import print_json
+
+
+def cmd_assets(args) -> int:
+    from regrasp_tamp.assets import asset_library
+
+    rows = [a.summary() for a in asset_library().values()
+            if (args.kind is None or a.kind == args.kind) and (args.split is None or a.split == args.split)]
+    if args.json:
+        print_json(rows)
+    else:
+        for r in rows:
+            print(f"{r['name']:16s} {r['kind']:8s} {r['split']:6s} {r['mass_kg'] * 1000:7.1f} g  "
+                  f"{' x '.join(f'{e * 100:.1f}' for e in r['extents_m'])} cm")
+    return 0
+
+
+def cmd_datagen(args) -> int:
+    from regrasp_tamp.placement.data import PlacementDataset
+
+    if args.stats:
+        stats = PlacementDataset(args.stats).stats()
+        if args.json:
+            print_json(stats)
+        else:
+            print(f"{stats['split']}: {stats['num_pairs']} pairs, {stats['total']['stable']} stable, "
+                  f"{stats['total']['unstable']} unstable poses")
+        return 0
+    if not args.out:
+        raise ValueError("--out DIR is required to generate (or --stats DIR to summarise)")
+    import time
+
+    from regrasp_tamp.learning.datagen import generate_dataset
+
+    start = time.time()
+    dataset = generate_dataset(args.split, args.out, workers=args.workers, limit=args.limit, seed=args.seed,
+                               stride=args.stride)
+    total = dataset.stats()["total"]
+    print(f"{args.split}: {len(dataset.pairs)} pairs, {total['stable']} stable and {total['unstable']} unstable "
+          f"poses in {args.out} ({time.time() - start:.0f} s)")
+    return 0
+
+
+def _parse_pose_arg(text: str):
+    import numpy as np
+    from scipy.spatial.transform import Rotation
+
+    try:
+        values = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise ValueError(f"--pose: expected 6 numbers 'x y z roll pitch yaw' (m, deg), got '{text}'") from None
+    if len(values) != 6 or not all(np.isfinite(values)):
+        raise ValueError(f"--pose: expected 6 finite numbers 'x y z roll pitch yaw' (m, deg), got '{text}'")
+    X = np.eye(4)
+    X[:3, :3] = Rotation.from_euler("xyz", values[3:], degrees=True).as_matrix()
+    X[:3, 3] = values[:3]
+    return X
+
+
+def cmd_check_placement(args) -> int:
+    import numpy as np
+
+    from regrasp_tamp.physics.oracle import check_placement
+    from regrasp_tamp.physics.protocol import Dynamics
+
+    dynamics = Dynamics.randomised(np.random.default_rng(args.randomise)) if args.randomise is not None \
+        else Dynamics()
+    result = check_placement(args.object, args.support, _parse_pose_arg(args.pose), engine=args.engine,
+                             dynamics=dynamics)
+    if args.json:
+        print_json({"object": args.object, "support": args.support, "engine": args.engine, **result.to_dict()})
+    else:
+        print(f"{args.object} on {args.support}: {'stable' if result.stable else 'unstable'} ({result.reason}); "
+              f"moved {result.object_translation_m * 100:.1f} cm / {result.object_rotation_deg:.1f} deg")
+    return 0
+
+
+def cmd_train(args) -> int:
+    from regrasp_tamp.placement.train import TrainConfig, classifier_loss_weights, train
+
+    defaults = {"proposal": 8, "classifier": 32}
+    config = TrainConfig(steps=args.steps, minutes=args.minutes, batch=args.batch or defaults[args.kind],
+                         seed=args.seed, threads=args.threads, checkpoint_every=args.checkpoint_every,
+                         learning_rate=args.learning_rate, mined_fraction=args.mined_fraction, init=args.init)
+    out = args.out or f"models/{args.kind}.pt"
+    model_config = None
+    if args.losses != "all":
+        if args.kind != "classifier":
+            print("error: --losses applies to the classifier only", file=sys.stderr)
+            return 2
+        model_config = {"loss_weights": classifier_loss_weights(args.losses)}
+    info = train(args.kind, args.data, out, config, model_config=model_config, test_data=args.test_data)
+    print(f"trained {args.kind}: {info['steps']} steps in {info['wall_time_s'] / 60:.1f} min -> {out}; "
+          f"held-out {info['metrics']}")
+    return 0
+
+
+def cmd_mine(args) -> int:
+    from regrasp_tamp.learning.hard_examples import MiningConfig, mine_dataset
+
+    totals = mine_dataset(args.data, args.out, models_dir=args.models, workers=args.workers, limit=args.limit,
+                          config=MiningConfig(rounds=args.rounds, input_turns=args.input_turns,
+                                             clearance_check=not args.no_clearance, seed=args.seed))
+    print(f"mined {totals['mined']} poses on {totals['pairs']} pairs ({totals['mined_stable']} stable) -> {args.out}")
+    return 0
+
+
+def cmd_eval(args) -> int:
+    from regrasp_tamp.learning.placement_eval import evaluate_placement
+
+    methods = [m.strip() for m in args.methods.split(",")]
+    result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
+                                point_noise_m=args.point_noise_mm / 1000.0, mask_error_m=args.mask_error_mm / 1000.0,
+                                models_dir=args.models)
+    if args.json:
+        print_json(result, args.json)
+    print(f"{'method':20s} accuracy diversity kept  time/sample()")
+    for method, s in result["summary"].items():
+        print(f"{method:20s} {s['accuracy']:8.3f} {s['diversity']:9.1f} {s['kept']:5.1f} "
+              f"{s['median_sample_time_s']:8.3f} s")
+    return 0
