@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from regrasp_tamp.cli.common import DEFAULT_SCENE, PLANNER_HELP, THREADS_HELP
+from regrasp_tamp.cli.common import CONFIG_HELP, DEFAULT_SCENE, PLANNER_HELP, THREADS_HELP, count, positive_seconds
 from regrasp_tamp.cli.learning import cmd_assets, cmd_check_placement, cmd_datagen, cmd_eval, cmd_mine, cmd_train
 from regrasp_tamp.cli.planning import cmd_bench, cmd_demo, cmd_grasps, cmd_scene, cmd_solve
 
@@ -93,25 +93,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--search", choices=("best_first", "dfs"), default="best_first")
     p.add_argument("--drake-check", action="store_true",
                    help="also judge a candidate plan's placements in Drake's physics (~1 s each) before accepting it")
-    p.add_argument("--time-limit", type=float, default=60.0, help="planning time limit in seconds (default 60)")
+    p.add_argument("--time-limit", type=positive_seconds, default=60.0,
+                   help="planning time limit in seconds (default 60)")
+    p.add_argument("--config", metavar="FILE", help=CONFIG_HELP)
     p.add_argument("--planner", action="append", metavar="SECTION.FIELD=VALUE", help=PLANNER_HELP)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=count(0), default=0)
     p.add_argument("--port", type=int, default=None, help="MeshCat port for --html (default: any free)")
     p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_solve)
 
     p = sub.add_parser("bench", help="benchmarks: `bench regrasp` plans the held-out benchmark scenes")
     p.add_argument("which", choices=("regrasp",))
-    p.add_argument("--scenes", type=int, default=30, help="the first N benchmark scenes (default 30)")
+    p.add_argument("--scenes", type=count(1), default=30, help="the first N benchmark scenes (default 30)")
     p.add_argument("--methods", default="learned,random", help="samplers, comma-separated (default learned,random)")
-    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--time-limit", type=positive_seconds, default=60.0)
     p.add_argument("--execute", action="store_true", help="also execute every plan in simulation")
     p.add_argument("--drake-check", action="store_true", help="planner option: judge plans' placements in Drake")
     p.add_argument("--closed-loop", action="store_true",
                    help="also execute closed loop: re-plan from the real state after a placement drifts")
+    p.add_argument("--config", metavar="FILE", help=CONFIG_HELP)
     p.add_argument("--planner", action="append", metavar="SECTION.FIELD=VALUE", help=PLANNER_HELP)
     p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=count(0), default=0)
     p.add_argument("--json", metavar="OUT", help="write rows and summary as JSON")
     p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_bench)
@@ -137,8 +140,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--html", default="out/demo.html", help="where to write the replay (default out/demo.html)")
     p.add_argument("--port", type=int, default=7000, help="MeshCat port (default 7000)")
     p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned")
-    p.add_argument("--time-limit", type=float, default=60.0, help="per planning attempt (default 60 s)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--time-limit", type=positive_seconds, default=60.0, help="per planning attempt (default 60 s)")
+    p.add_argument("--seed", type=count(0), default=0)
     p.add_argument("--no-execute", dest="execute", action="store_false", help="plan and replay only")
     p.add_argument("--open-loop", action="store_true", help="execute the plan as planned, without re-aims and re-plans")
     p.add_argument("--threads", type=int, default=None, help=THREADS_HELP)

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import argparse
 import json
+import math
 from pathlib import Path
 
 from regrasp_tamp.paths import SCENES_DIR
 
 DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
-PLANNER_HELP = ("set a PlannerConfig field, SECTION.FIELD=VALUE (repeatable), e.g. --planner "
+PLANNER_HELP = ("set a PlannerConfig field, SECTION.FIELD=VALUE (repeatable, after --config), e.g. --planner "
                 "certification.recovery_tilt_deg=5")
+CONFIG_HELP = "the planner's settings as YAML, {section: {field: value}} (see docs/planner.md)"
 THREADS_HELP = "torch threads of the learned sampler (default 1; 2: faster on an idle 2-core machine, plans may differ)"
 
 
@@ -23,7 +26,35 @@ def print_json(data, out: str | None = None) -> None:
 
 
 def planner_config(args, *overrides: str):
-    """PlannerConfig from the flags' `overrides` ("SECTION.FIELD=VALUE") and then `--planner`'s."""
+    """PlannerConfig from `--config FILE` (default: the defaults), then the flags' `overrides`
+    ("SECTION.FIELD=VALUE"), then `--planner`'s."""
     from regrasp_tamp.planner import PlannerConfig
 
-    return PlannerConfig().with_overrides([*overrides, *(args.planner or [])])
+    base = PlannerConfig.from_yaml(args.config) if args.config else PlannerConfig()
+    return base.with_overrides([*overrides, *(args.planner or [])])
+
+
+def positive_seconds(text: str) -> float:
+    """argparse type: a positive, finite number of seconds."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, not {text!r}")
+    return value
+
+
+def count(least: int):
+    """argparse type: an integer >= `least`."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = least - 1
+        if value < least:
+            raise argparse.ArgumentTypeError(f"must be an integer >= {least}, not {text!r}")
+        return value
+
+    return parse

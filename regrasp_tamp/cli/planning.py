@@ -135,9 +135,9 @@ def cmd_solve(args) -> int:
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(args.scene)
-    sampler = make_sampler(args.sampler, threads=args.threads)
     config = planner_config(args, f"search.algorithm={args.search}",
-                             f"certification.drake_check_plans={str(args.drake_check).lower()}")
+                            f"certification.drake_check_plans={str(args.drake_check).lower()}")
+    sampler = make_sampler(args.sampler, threads=args.threads)
     plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
     for line in plan.summary_lines():
         print(line)

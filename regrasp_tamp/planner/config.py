@@ -1,18 +1,39 @@
 """The planner's configuration, one frozen dataclass per concern, nested in `PlannerConfig`.
 
-`PlannerConfig.from_dict` builds one from nested mappings (a YAML file's contents);
-`PlannerConfig.with_overrides(["turnover.faces=8"])` changes fields by dotted name (the CLI's
-`--planner SECTION.FIELD=VALUE`), each value parsed as YAML and checked against the field's type.
+`PlannerConfig.from_yaml(path)` / `from_dict` build one from nested mappings (the CLI's `--config
+FILE`); `PlannerConfig.with_overrides(["turnover.faces=8"])` changes fields by dotted name (the
+CLI's `--planner SECTION.FIELD=VALUE`), each value parsed as YAML and checked against the field's
+type. Every section checks its values' ranges when it is made (a ValueError naming the field).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import types
 import typing
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import yaml
+
+
+def _require(section: str, **checks: tuple[bool, str]) -> None:
+    """Raise a ValueError naming the first field whose check fails: checks = {field: (ok, what it must be)}."""
+    for name, (ok, must) in checks.items():
+        if not ok:
+            raise ValueError(f"planner config: {section}.{name} must be {must}")
+
+
+def _count(value, least: int = 0) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= least
+
+
+def _positive(value) -> bool:
+    return value is not None and math.isfinite(value) and value > 0
+
+
+GRASP_SOURCES = ("cloud", "model", "cloud+model")  # where `GraspStream` takes grasps from
 
 
 @dataclass(frozen=True)
@@ -20,6 +41,12 @@ class SearchConfig:
     algorithm: str = "best_first"  # or "dfs" (the paper's)
     max_depth: int = 3  # pick-and-place edges before the final pick
     sibling_penalty: float = 0.1  # best-first: added to a node's key per child it has already yielded
+
+    def __post_init__(self):
+        _require("search",
+                 algorithm=(self.algorithm in ("best_first", "dfs"), f"best_first or dfs, not {self.algorithm!r}"),
+                 max_depth=(_count(self.max_depth), "an integer >= 0"),
+                 sibling_penalty=(math.isfinite(self.sibling_penalty) and self.sibling_penalty >= 0, "finite and >= 0"))
 
 
 @dataclass(frozen=True)
@@ -31,6 +58,17 @@ class PlacementQueryConfig:
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (`views`)
+
+    def __post_init__(self):
+        _require("placements", num_samples=(_count(self.num_samples, 1), "an integer >= 1"),
+                 threshold=(0.0 <= self.threshold <= 1.0, f"in [0, 1], not {self.threshold}"),
+                 per_support=(_count(self.per_support, 1), "an integer >= 1"),
+                 distinct=(_count(self.distinct, 1), "an integer >= 1"),
+                 table_spots_xy=(len(self.table_spots_xy) > 0 and all(
+                     len(xy) == 2 and all(math.isfinite(v) for v in xy) for xy in self.table_spots_xy),
+                     "a non-empty list of finite [x, y] pairs"),
+                 table_yaws=(_count(self.table_yaws, 1), "an integer >= 1"),
+                 resting_views=(_count(self.resting_views), "an integer >= 0"))
 
 
 @dataclass(frozen=True)
@@ -45,6 +83,19 @@ class GraspConfig:
     table_clearance_m: float | None = None  # the arm's clearance from the table there in this search
     min_approach_down: float = 0.3  # a grasp "points down" when its approach has z_W below minus this
 
+    def __post_init__(self):
+        _require("grasps", per_edge=(_count(self.per_edge, 1), "an integer >= 1"),
+                 source=(self.source in GRASP_SOURCES, f"one of {GRASP_SOURCES}, not {self.source!r}"),
+                 max_com_offset_m=(_positive(self.max_com_offset_m), "a positive distance (m)"),
+                 fallback_com_offset_m=(self.fallback_com_offset_m is None or _positive(self.fallback_com_offset_m),
+                                        "a positive distance (m) or null"),
+                 fallback_table_clearance_m=(self.fallback_table_clearance_m is None
+                                             or _positive(self.fallback_table_clearance_m),
+                                             "a positive distance (m) or null"),
+                 table_clearance_m=(self.table_clearance_m is None or _positive(self.table_clearance_m),
+                                    "a positive distance (m) or null"),
+                 min_approach_down=(-1.0 <= self.min_approach_down <= 1.0, "in [-1, 1]"))
+
 
 @dataclass(frozen=True)
 class CertificationConfig:
@@ -53,6 +104,13 @@ class CertificationConfig:
     recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
     drake_agreement: tuple[float, float] = (0.005, 5.0)  # m, deg: Drake's rest pose this close to the planned one
+
+    def __post_init__(self):
+        _require("certification", max_settle_shift_m=(_positive(self.max_settle_shift_m), "a positive distance (m)"),
+                 recovery_tilt_deg=(math.isfinite(self.recovery_tilt_deg) and self.recovery_tilt_deg >= 0,
+                                    "an angle >= 0 (deg; 0: off)"),
+                 drake_agreement=(len(self.drake_agreement) == 2 and all(_positive(v) for v in self.drake_agreement),
+                                  "[positive m, positive deg]"))
 
 
 @dataclass(frozen=True)
@@ -63,6 +121,12 @@ class TurnOverConfig:
     grasps: int = 16  # the target's picks: beyond the best `GraspConfig.per_edge`, this many that turn it
     yaws: int = 4  # turns about z_W at which a grasp is screened on each resting face
 
+    def __post_init__(self):
+        _require("turnover", faces=(_count(self.faces, 1), "an integer >= 1"),
+                 face_probability=(0.0 <= self.face_probability <= 1.0, "in [0, 1]"),
+                 views=(_count(self.views), "an integer >= 0"), grasps=(_count(self.grasps), "an integer >= 0"),
+                 yaws=(_count(self.yaws, 1), "an integer >= 1"))
+
 
 @dataclass(frozen=True)
 class SupportGoalConfig:
@@ -71,10 +135,19 @@ class SupportGoalConfig:
     seed_yaws: int = 12  # ... each seed orientation turned about z_W this many times
     seed_proposals: int = 24  # the best-scored seeds kept per support
 
+    def __post_init__(self):
+        _require("goals", per_support=(_count(self.per_support), "an integer >= 0"),
+                 seed_grid=(_count(self.seed_grid), "an integer >= 0"), seed_yaws=(_count(self.seed_yaws, 1),
+                                                                                   "an integer >= 1"),
+                 seed_proposals=(_count(self.seed_proposals), "an integer >= 0"))
+
 
 @dataclass(frozen=True)
 class MotionStepConfig:
     time_limit_s: float = 5.0  # RRT-Connect's time per transit or transfer motion
+
+    def __post_init__(self):
+        _require("motion", time_limit_s=(_positive(self.time_limit_s), "a positive time (s)"))
 
 
 @dataclass(frozen=True)
@@ -87,9 +160,22 @@ class PlannerConfig:
     goals: SupportGoalConfig = field(default_factory=SupportGoalConfig)
     motion: MotionStepConfig = field(default_factory=MotionStepConfig)
 
-    def __post_init__(self):
-        if self.search.algorithm not in ("best_first", "dfs"):
-            raise ValueError(f"unknown search '{self.search.algorithm}' (best_first or dfs)")
+    @staticmethod
+    def from_yaml(path: str | Path) -> PlannerConfig:
+        """From a YAML file of {section: {field: value}}; a ValueError naming the file and the field."""
+        path = Path(path)
+        try:
+            data = yaml.safe_load(path.read_text())
+        except OSError as err:
+            raise ValueError(f"{path}: cannot read the planner config ({err.strerror})") from None
+        except yaml.YAMLError as err:
+            raise ValueError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
+        if data is not None and not isinstance(data, dict):
+            raise ValueError(f"{path}: expected a mapping of sections, e.g. 'search: {{max_depth: 2}}'")
+        try:
+            return PlannerConfig.from_dict(data or {})
+        except ValueError as err:
+            raise ValueError(f"{path}: {err}") from None
 
     @staticmethod
     def from_dict(data: dict) -> PlannerConfig:

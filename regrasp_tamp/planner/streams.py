@@ -16,6 +16,7 @@ import trimesh
 
 from regrasp_tamp.manip.grasp_synthesis import GraspCandidate, synthesize_grasps
 from regrasp_tamp.plan import Placement, Support
+from regrasp_tamp.planner.config import GRASP_SOURCES
 from regrasp_tamp.planner.models import ObjectModel, Sampler
 
 TABLE_PATCH_M = 0.4  # the ground patch the placement networks were trained with
@@ -118,7 +119,7 @@ class GraspStream:
     normals ("model": sides the cameras did not see get grasps too; `models`: the object models by
     name), or the cloud's followed by the model's ("cloud+model")."""
 
-    SOURCES = ("cloud", "model", "cloud+model")
+    SOURCES = GRASP_SOURCES
     MODEL_POINTS = 2048
 
     def __init__(self, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray], timer: StageTimer,
