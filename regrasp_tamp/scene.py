@@ -23,6 +23,35 @@ class SceneError(ValueError):
     """A scene that cannot be used, with the file and field that are wrong."""
 
 
+class _StrictLoader(yaml.SafeLoader):
+    """YAML's safe loader, refusing a mapping that holds the same key twice (it would keep the last)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} appears twice (lines {seen[key] + 1} and {key_node.start_mark.line + 1})",
+                    key_node.start_mark)
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
+
+
+def load_yaml(text: str):
+    """`yaml.safe_load` of `text`, with a mapping that repeats a key refused (yaml.YAMLError)."""
+    return yaml.load(text, Loader=_StrictLoader)
+
+
+def yaml_problem(err: yaml.YAMLError) -> str:
+    """The line of a YAML error that says what is wrong."""
+    problem = getattr(err, "problem", None)
+    mark = getattr(err, "problem_mark", None)
+    if problem:
+        return f"{problem} at line {mark.line + 1}" if mark is not None and "line" not in problem else problem
+    return str(err).splitlines()[0]
+
+
 def _fail(source: str, where: str, message: str) -> SceneError:
     return SceneError(f"{source}: {where}: {message}")
 
@@ -97,9 +126,9 @@ class Scene:
         if not path.is_file():
             raise SceneError(f"{path}: scene file not found")
         try:
-            data = yaml.safe_load(path.read_text())
+            data = load_yaml(path.read_text())
         except yaml.YAMLError as err:
-            raise SceneError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
+            raise SceneError(f"{path}: not valid YAML ({yaml_problem(err)})") from None
         return cls.from_dict(data, source=str(path))
 
     @classmethod

@@ -59,6 +59,21 @@ def test_missing_file(tmp_path):
         Scene.from_yaml(tmp_path / "nope.yaml")
 
 
+def test_a_key_given_twice_is_refused_with_its_lines(teaser_path, tmp_path):
+    """YAML keeps the last of two equal keys; a scene (or planner config) that repeats one is refused."""
+    from regrasp_tamp.planner import PlannerConfig
+
+    text = teaser_path.read_text()
+    path = tmp_path / "twice.yaml"
+    path.write_text(text + "\nname: another\n")
+    with pytest.raises(SceneError, match=r"twice\.yaml: not valid YAML \(key 'name' appears twice \(lines 3 and \d+\)"):
+        Scene.from_yaml(path)
+    config = tmp_path / "planner.yaml"
+    config.write_text("search: {max_depth: 2}\nturnover: {faces: 4}\nsearch: {max_depth: 1}\n")
+    with pytest.raises(ValueError, match=r"planner\.yaml: .*key 'search' appears twice \(lines 1 and 3\)"):
+        PlannerConfig.from_yaml(config)
+
+
 def test_unknown_asset_is_named(teaser_path, tmp_path):
     data = _base(teaser_path)
     data["objects"][1]["asset"] = "teapot_99"

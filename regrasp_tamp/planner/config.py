@@ -17,6 +17,8 @@ from pathlib import Path
 
 import yaml
 
+from regrasp_tamp.scene import load_yaml, yaml_problem
+
 
 def _require(section: str, **checks: tuple[bool, str]) -> None:
     """Raise a ValueError naming the first field whose check fails: checks = {field: (ok, what it must be)}."""
@@ -165,11 +167,11 @@ class PlannerConfig:
         """From a YAML file of {section: {field: value}}; a ValueError naming the file and the field."""
         path = Path(path)
         try:
-            data = yaml.safe_load(path.read_text())
+            data = load_yaml(path.read_text())
         except OSError as err:
             raise ValueError(f"{path}: cannot read the planner config ({err.strerror})") from None
         except yaml.YAMLError as err:
-            raise ValueError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
+            raise ValueError(f"{path}: not valid YAML ({yaml_problem(err)})") from None
         if data is not None and not isinstance(data, dict):
             raise ValueError(f"{path}: expected a mapping of sections, e.g. 'search: {{max_depth: 2}}'")
         try:
