@@ -74,6 +74,15 @@ def test_a_key_given_twice_is_refused_with_its_lines(teaser_path, tmp_path):
         PlannerConfig.from_yaml(config)
 
 
+def test_a_start_configuration_outside_the_joint_limits_is_refused(teaser_path, tmp_path):
+    data = yaml.safe_load(teaser_path.read_text())
+    data.setdefault("robot", {})["q0"] = [0.0, -1.9, 7.0, -1.571, -1.571, 0.0]
+    path = tmp_path / "q0.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(SceneError, match=r"q0\.yaml: robot\.q0: elbow_joint at 7\.000 rad is outside the UR5's joint"):
+        build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+
+
 def test_unknown_asset_is_named(teaser_path, tmp_path):
     data = _base(teaser_path)
     data["objects"][1]["asset"] = "teapot_99"

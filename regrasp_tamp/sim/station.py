@@ -33,7 +33,7 @@ from regrasp_tamp.assets.library import UnknownAssetError, asset_package_uri, ge
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
 from regrasp_tamp.paths import CACHE_PACKAGE, SDF_DIR, SDF_PACKAGE, cache_dir
 from regrasp_tamp.scene import Camera, Scene, SceneError, default_cameras
-from regrasp_tamp.sim.robot import ARM_JOINTS, ur5_model
+from regrasp_tamp.sim.robot import ARM_JOINTS, JOINT_POSITION_LIMIT_RAD, ur5_model
 
 ARM = "ur5"
 GRIPPER = "gripper"
@@ -145,6 +145,10 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
     if held is not None and held.grasp.width > GRIPPER_MAX_OPENING_M:
         raise SceneError(f"{scene.source}: objects.{held.name}.grasp: contact points {held.grasp.width * 1000:.1f} mm "
                          f"apart, wider than the gripper's {GRIPPER_MAX_OPENING_M * 1000:.0f} mm stroke")
+    for joint, q in zip(ARM_JOINTS, scene.q0):
+        if abs(q) > JOINT_POSITION_LIMIT_RAD:
+            raise SceneError(f"{scene.source}: robot.q0: {joint} at {q:.3f} rad is outside the UR5's joint limits "
+                             f"(+-{JOINT_POSITION_LIMIT_RAD:.3f} rad)")
     directives = scene_directives(scene, config.gripper_opening_m)
     robot_builder = RobotDiagramBuilder(time_step=config.time_step)
     plant, scene_graph, parser = robot_builder.plant(), robot_builder.scene_graph(), robot_builder.parser()
