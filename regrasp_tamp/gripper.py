@@ -15,6 +15,9 @@ import numpy as np
 from regrasp_tamp.scene import Grasp
 
 GRIPPER_MAX_OPENING_M = 0.085
+FINGER_CLEARANCE_M = 0.002  # each finger clears its contact by this much as it closes
+# The widest grasp the open fingers can close on with that clearance: a target grasp wider is infeasible.
+MAX_GRASP_WIDTH_M = GRIPPER_MAX_OPENING_M - 2 * FINGER_CLEARANCE_M
 
 
 

@@ -83,6 +83,20 @@ def test_a_start_configuration_outside_the_joint_limits_is_refused(teaser_path, 
         build_station(Scene.from_yaml(path), StationConfig(cameras=False))
 
 
+def test_a_target_grasp_wider_than_the_gripper_closes_on_is_refused_at_load(teaser_path, tmp_path):
+    """The same limit as the planner's (`gripper.MAX_GRASP_WIDTH_M`), checked when the station is built."""
+    from regrasp_tamp.gripper import MAX_GRASP_WIDTH_M
+
+    data = yaml.safe_load(teaser_path.read_text())
+    half = 0.5 * (MAX_GRASP_WIDTH_M + 0.001)  # 1 mm too wide
+    data["target"]["grasp"] = {"p": [0.0, -half, 0.01], "q": [0.0, half, 0.01], "d": [0.0, 0.0, 1.0]}
+    path = tmp_path / "wide.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(SceneError, match=r"wide\.yaml: target\.grasp: contact points 82\.0 mm apart, the gripper "
+                                         r"closes on at most 81 mm"):
+        build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+
+
 def test_unknown_asset_is_named(teaser_path, tmp_path):
     data = _base(teaser_path)
     data["objects"][1]["asset"] = "teapot_99"

@@ -30,7 +30,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, GripperGeometry, X_OG_from_grasp, X_OGs_from_grasps
+from regrasp_tamp.gripper import (
+    FINGER_CLEARANCE_M,
+    GRIPPER_MAX_OPENING_M,
+    MAX_GRASP_WIDTH_M,
+    GripperGeometry,
+    X_OG_from_grasp,
+    X_OGs_from_grasps,
+)
 from regrasp_tamp.manip.collision import DEFAULT_STEP_M, TABLE_BODY, CollisionWorld, HeldObject
 from regrasp_tamp.manip.grasp_synthesis import GraspCandidate
 from regrasp_tamp.manip.gripper_probe import GripperProbe
@@ -58,7 +65,7 @@ class OperationConfig:
     approach_offset_m: float = 0.05  # pre-grasp and post-release retreat distance along -z_G
     lift_m: float = 0.05  # lift after grasping, and height of the pre-place pose, along +z_W
     contact_tolerance_m: float = 0.005  # height over which the object is in contact with its support
-    finger_clearance_m: float = 0.002  # closing is checked down to width + 2x this
+    finger_clearance_m: float = FINGER_CLEARANCE_M  # closing is checked down to width + 2x this
     # The arm's clearance from the table at the grasp and place configurations, if less than the IK's
     # (elsewhere, and from everything else, the IK's 1 mm): a pinch of a thin object lying there
     # reaches down to the table. None: the IK's.
@@ -136,10 +143,9 @@ def target_grasp_infeasibility(scene: Scene) -> str | None:
     import trimesh
 
     grasp = scene.target_grasp
-    limit = GRIPPER_MAX_OPENING_M - 2 * OperationConfig().finger_clearance_m
-    if grasp.width > limit:
+    if grasp.width > MAX_GRASP_WIDTH_M:
         return (f"target grasp infeasible for the gripper: its contact points are {grasp.width * 1000:.1f} mm "
-                f"apart, the gripper opens to {limit * 1000:.0f} mm")
+                f"apart, the gripper closes on at most {MAX_GRASP_WIDTH_M * 1000:.0f} mm")
     mesh = get_asset(scene.object(scene.target_object).asset).mesh
     _, distance, _ = trimesh.proximity.closest_point(mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
     if distance.max() > TARGET_GRASP_SURFACE_TOL_M:

@@ -30,7 +30,7 @@ from pydrake.planning import RobotDiagram, RobotDiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from regrasp_tamp.assets.library import UnknownAssetError, asset_package_uri, get_asset
-from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
+from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, MAX_GRASP_WIDTH_M, X_OG_from_grasp
 from regrasp_tamp.paths import CACHE_PACKAGE, SDF_DIR, SDF_PACKAGE, cache_dir
 from regrasp_tamp.scene import Camera, Scene, SceneError, default_cameras
 from regrasp_tamp.sim.robot import ARM_JOINTS, JOINT_POSITION_LIMIT_RAD, ur5_model
@@ -145,6 +145,11 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
     if held is not None and held.grasp.width > GRIPPER_MAX_OPENING_M:
         raise SceneError(f"{scene.source}: objects.{held.name}.grasp: contact points {held.grasp.width * 1000:.1f} mm "
                          f"apart, wider than the gripper's {GRIPPER_MAX_OPENING_M * 1000:.0f} mm stroke")
+    if scene.target_grasp.width > MAX_GRASP_WIDTH_M:
+        width_mm = scene.target_grasp.width * 1000
+        raise SceneError(f"{scene.source}: target.grasp: contact points {width_mm:.1f} mm apart, "
+                         f"the gripper closes on at most {MAX_GRASP_WIDTH_M * 1000:.0f} mm "
+                         f"({GRIPPER_MAX_OPENING_M * 1000:.0f} mm open, less the fingers' clearance)")
     for joint, q in zip(ARM_JOINTS, scene.q0):
         if abs(q) > JOINT_POSITION_LIMIT_RAD:
             raise SceneError(f"{scene.source}: robot.q0: {joint} at {q:.3f} rad is outside the UR5's joint limits "
