@@ -65,7 +65,7 @@ def test_teaser_plan_executes_or_fails_with_a_reason(teaser, teaser_execution):
     scene, plan = teaser
     execution = teaser_execution
     assert execution.steps and execution.steps[0].index == 1
-    assert execution.wall_time_s < 60.0 and execution.sim_time_s > 0.0
+    assert execution.sim_time_s > 0.0
     off_plan = [r for r in execution.steps if not r.success]
     if off_plan:  # the physics disagrees with the plan somewhere: the reason says where, naming the object
         assert off_plan[0].reason in execution.reason

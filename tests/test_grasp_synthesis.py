@@ -96,8 +96,7 @@ def spoon_cloud(tabletop_path):
 def test_synthesis_from_the_partial_cloud_finds_handle_grasps(spoon_cloud):
     X_WO, cloud_W = spoon_cloud
     config = GraspSynthesisConfig()
-    result = synthesize_grasps(cloud_W, X_WO, config=config)
-    assert result.time_s < 3.0
+    result = synthesize_grasps(cloud_W, X_WO, config=config)  # its time: benchmarks/bench_grasp_motion.py
     assert result.num_pairs > 0 and len(result.candidates) > 10
     scores = [c.score for c in result.candidates]
     assert scores == sorted(scores, reverse=True)

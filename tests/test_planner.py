@@ -35,10 +35,9 @@ def test_already_satisfied_target_gives_an_empty_plan(teaser_path, tmp_path):
 def test_target_grasp_wider_than_the_gripper_fails_fast(teaser_path, tmp_path):
     wide = {"p": [0.0, -0.05, 0.01], "q": [0.0, 0.05, 0.01], "d": [0.0, 0.0, 1.0]}
     scene = _scene_with(teaser_path, tmp_path, lambda d: d["target"].update(grasp=wide))
-    start = time.perf_counter()
     plan = solve_regrasp(scene, sampler=HeuristicSampler())
     assert not plan.success and "infeasible for the gripper" in plan.reason and "100.0 mm" in plan.reason
-    assert time.perf_counter() - start < 2.0
+    assert plan.timings_s["perception"] == 0.0 and plan.graph == {}  # refused before perceiving or searching
 
 
 def test_target_grasp_off_the_object_fails_with_reason(teaser_path, tmp_path):
