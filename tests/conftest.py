@@ -36,13 +36,16 @@ def teaser_plan(teaser_path):
 @pytest.fixture(scope="session")
 def physics_worker():
     """The planner's second physics process (`stability_worker`), ready for requests."""
+    import os
     import time
 
     from regrasp_tamp.physics import worker as stability_worker
 
-    worker = stability_worker._worker()
-    if worker is None:
+    turned_off = os.environ.get("REGRASP_PHYSICS_WORKER", "1") == "0"
+    if turned_off and os.environ.get("REGRASP_CI") != "1":
         pytest.skip("the physics worker is turned off (REGRASP_PHYSICS_WORKER=0)")
+    worker = stability_worker._worker()
+    assert worker is not None, "the physics worker could not be started (or is turned off in CI)"
     deadline = time.monotonic() + 60.0
     while not worker.available() and time.monotonic() < deadline:
         time.sleep(0.2)

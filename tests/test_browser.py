@@ -8,6 +8,7 @@ scene whose robot was deleted.
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -24,6 +25,9 @@ from regrasp_tamp.sim.station import StationConfig, build_station
 from regrasp_tamp.sim.visualization import export_html, start_meshcat
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+# Skipped without Chromium, except in CI (`.ci/run` sets REGRASP_CI=1 and installs it), where that fails.
+if CHROMIUM is None and os.environ.get("REGRASP_CI") == "1":
+    raise RuntimeError("headless Chromium is missing in CI (.ci/run installs it with apt-get install chromium)")
 pytestmark = pytest.mark.skipif(
     CHROMIUM is None, reason="headless Chromium is not installed (`apt-get install chromium`; .ci/run does it)")
 
