@@ -1,0 +1,10 @@
+"""The one error type of the perceived world model."""
+
+from __future__ import annotations
+
+
+class PerceptionError(ValueError):
+    """The cameras' view of an object cannot support an estimate; the message names the object and the cause."""
+
+
+__all__ = ["PerceptionError"]
