@@ -152,6 +152,23 @@ def test_plan_is_reproducible_under_a_seed(teaser_plan):
             assert np.array_equal(getattr(a.trajectory, field), getattr(b.trajectory, field)), (a.describe(), field)
 
 
+def test_an_object_the_cameras_barely_see_is_left_out_and_a_barely_seen_target_fails_naming_it(teaser_path):
+    """A support whose cloud is too small for the sampler is skipped, with why in the plan's graph;
+    the target seen too little fails the plan at once, naming it."""
+    from regrasp_tamp.sim.perception import observe_scene
+
+    scene = Scene.from_yaml(teaser_path)
+    _, clouds = observe_scene(scene)
+    hidden_mug = {**clouds, "mug": clouds["mug"][:40]}
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=15.0, clouds_W=hidden_mug)
+    assert "40 points" in plan.graph["unusable"]["support"]["mug"]
+    assert "mug" not in plan.graph["unusable"]["moved"]  # it may still be moved
+    assert all(step.support != "mug" for step in plan.steps)
+    hidden_spoon = {**clouds, "spoon": clouds["spoon"][:10]}
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), clouds_W=hidden_spoon)
+    assert not plan.success and plan.reason.startswith("'spoon' cannot be planned with: the cameras see 10 points")
+
+
 def test_planner_settings_from_the_command_line(tmp_path, capsys):
     from regrasp_tamp.cli import main
 

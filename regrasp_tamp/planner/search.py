@@ -24,6 +24,7 @@ import numpy as np
 from regrasp_tamp.manip.collision import CollisionWorld
 from regrasp_tamp.manip.contact import settle_all
 from regrasp_tamp.manip.operations import GraspOperation, OperationChecker, OperationConfig
+from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, MIN_SUPPORT_POINTS
 from regrasp_tamp.plan import TABLE, Node, Placement, Support
 from regrasp_tamp.planner.certification import PhysicsCertification
 from regrasp_tamp.planner.config import PlannerConfig
@@ -43,6 +44,18 @@ from regrasp_tamp.planner.streams import (
 )
 from regrasp_tamp.planner.turnover import TurnOverSteering, approach_down, resting_faces, yaw_turns
 from regrasp_tamp.scene import Grasp, Scene
+
+
+def unusable_objects(clouds_W: dict[str, np.ndarray]) -> dict[str, dict[str, str]]:
+    """The objects whose partial clouds are too small for the placement sampler: as a support
+    ("support": name -> why) and as the object placed ("moved"); the search leaves them out there."""
+    out: dict[str, dict[str, str]] = {"support": {}, "moved": {}}
+    for name, cloud in clouds_W.items():
+        for role, least in (("support", MIN_SUPPORT_POINTS), ("moved", MIN_OBJECT_POINTS)):
+            if len(cloud) < least:
+                out[role][name] = (f"the cameras see {len(cloud)} points of it, the placement sampler needs "
+                                   f"{least} (hidden behind another object, or out of view?)")
+    return out
 
 
 class RegraspSearch:
@@ -78,7 +91,7 @@ class RegraspSearch:
         self.goals = GoalSteering(scene, config, self.graph, models, self.frames, self.placements, self.turnover,
                                   self.certification, self, world, checker, timer)
         self.realiser = PlanRealiser(scene, config.certification, self.graph, self.certification, motion, world)
-        self.expanded = 0
+        self.unusable = unusable_objects(clouds_W)
         self._resting: dict[str, list[np.ndarray]] = {}
 
     @property
@@ -115,7 +128,7 @@ class RegraspSearch:
         (a table spot, the spot's xy) for the free table spots (see `sampled`)."""
         others = {n: X for n, X in node.poses.items() if n != mover}
         for name, X in sorted(others.items(), key=lambda item: item[0] == self.target):
-            if node.supports.get(name) == mover:
+            if node.supports.get(name) == mover or name in self.unusable["support"]:
                 continue
             yield Support(name), self.placements.cloud_at(name, X)
         spots = free_table_spots(others, self.radius, np.array(self.config.placements.table_spots_xy))
@@ -143,7 +156,7 @@ class RegraspSearch:
         """Objects that may move next: the held one, else any object nothing rests on."""
         if node.held is not None:
             return [node.held] if (node.held == self.target) == target_only else []
-        resting = [n for n in node.poses if n not in node.supports.values()]
+        resting = [n for n in node.poses if n not in node.supports.values() and n not in self.unusable["moved"]]
         if target_only:
             return [self.target] if self.target in resting else []
         return sorted(n for n in resting if n != self.target)

@@ -23,7 +23,7 @@ from regrasp_tamp.plan import Node, Plan
 from regrasp_tamp.planner.config import PlannerConfig
 from regrasp_tamp.planner.graph_search import SearchProblem, best_first, dfs
 from regrasp_tamp.planner.models import Sampler, library_models
-from regrasp_tamp.planner.search import RegraspSearch
+from regrasp_tamp.planner.search import RegraspSearch, unusable_objects
 from regrasp_tamp.planner.streams import StageTimer
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.perception import observe_scene
@@ -63,6 +63,10 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
         start_worker()  # the second physics process starts while the cameras render
     with timer.time("perception"):
         observed, clouds_W = observe_scene(scene, clouds_W)
+    unusable = unusable_objects(clouds_W)
+    for name in (scene.target_object, held.name if held is not None else None):
+        if name in unusable.get("moved", {}):
+            return result(False, reason=f"'{name}' cannot be planned with: {unusable['moved'][name]}")
     models = library_models(scene)
     graphs, failures = [], 0
     for attempt in _attempts(config):
@@ -71,10 +75,10 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
         graphs.append(_graph(search, found.expanded))
         failures += found.failures
         if found.plan is not None:
-            return result(True, found.plan, graph=_sum_graphs(graphs))
+            return result(True, found.plan, graph=_sum_graphs(graphs, unusable))
         if time.perf_counter() >= deadline:
             break
-    graph = _sum_graphs(graphs)
+    graph = _sum_graphs(graphs, unusable)
     if time.perf_counter() >= deadline:
         why = f"no plan found within the time limit of {time_limit:.0f} s"
     else:
@@ -127,9 +131,13 @@ def _graph(search: RegraspSearch, expanded: int) -> dict:
             "placement_queries": search.placements.calls, "dropped_edges": len(search.graph.dead)}
 
 
-def _sum_graphs(graphs: list[dict]) -> dict:
-    """The sizes of the graphs searched, added up, and how many were searched."""
-    return {**{k: sum(g[k] for g in graphs) for k in graphs[0]}, "searches": len(graphs)}
+def _sum_graphs(graphs: list[dict], unusable: dict[str, dict[str, str]]) -> dict:
+    """The sizes of the graphs searched, added up, how many were searched, and (where any) the
+    objects the planner could not use as a support or move, with why."""
+    out = {**{k: sum(g[k] for g in graphs) for k in graphs[0]}, "searches": len(graphs)}
+    if any(unusable.values()):
+        out["unusable"] = unusable
+    return out
 
 
 __all__ = ["solve_regrasp"]

@@ -105,8 +105,8 @@ def observe_objects(station, context, config: PerceptionConfig | None = None,
 
 def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None) -> tuple[dict, dict]:
     """Each object's pose X_WO in the scene (held ones: in the hand) and its partial cloud in W
-    (`clouds_W` if given, else rendered from the scene's cameras); a ValueError if the cameras
-    see too little of an object to plan with."""
+    (`clouds_W` if given, else rendered from the scene's cameras; a cloud may be small or empty where
+    the cameras see little of an object: the planner decides what it can do with it)."""
     from regrasp_tamp.sim.station import build_station
 
     station = build_station(scene)
@@ -116,9 +116,6 @@ def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None) -> tuple
                 for name in station.objects}
     if clouds_W is None:
         clouds_W = observe_objects(station, context)
-    empty = [name for name, c in clouds_W.items() if len(c) < 32]
-    if empty:
-        raise ValueError(f"scene '{scene.name}': the cameras see too little of {empty} to plan with")
     return observed, clouds_W
 
 
