@@ -60,3 +60,26 @@ def test_the_command_line_refuses_bad_settings_before_planning(tmp_path, capsys)
             main([*args, option, value])
         assert exit_.value.code == 2
         assert f"argument {option}: must be" in capsys.readouterr().err
+
+
+def test_outputs_that_cannot_be_written_are_refused_before_planning(tmp_path, capsys):
+    scene = "scenes/teaser.yaml"
+    assert main(["solve", scene, "--json", str(tmp_path)]) == 2
+    assert f"--json {tmp_path}: is a folder" in capsys.readouterr().err
+    blocker = tmp_path / "file.txt"
+    blocker.write_text("")
+    assert main(["solve", scene, "--html", str(blocker / "out.html")]) == 2
+    assert "is a file, not a folder" in capsys.readouterr().err
+    assert main(["bench", "regrasp", "--scenes", "1", "--json", str(tmp_path)]) == 2
+
+
+def test_an_interrupted_command_says_so_in_one_line(monkeypatch, capsys):
+    from regrasp_tamp.cli import app
+
+    def interrupted(args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(app, "cmd_datagen", interrupted)
+    assert main(["datagen", "--out", "unused"]) == 130
+    assert capsys.readouterr().err.strip() == ("regrasp datagen: interrupted (it resumes where it stopped: run the "
+                                               "same command again)")

@@ -9,6 +9,8 @@ from regrasp_tamp.cli.common import CONFIG_HELP, DEFAULT_SCENE, PLANNER_HELP, TH
 from regrasp_tamp.cli.learning import cmd_assets, cmd_check_placement, cmd_datagen, cmd_eval, cmd_mine, cmd_train
 from regrasp_tamp.cli.planning import cmd_bench, cmd_demo, cmd_grasps, cmd_scene, cmd_solve
 
+RESUMABLE = ("datagen", "mine")  # commands that keep their work on disk as they go
+
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="regrasp", description="Regrasp planning by learning to place, on Drake.")
@@ -165,6 +167,10 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
+    except KeyboardInterrupt:
+        hint = " (it resumes where it stopped: run the same command again)" if args.command in RESUMABLE else ""
+        print(f"regrasp {args.command}: interrupted{hint}", file=sys.stderr)
+        return 130
     except (ValueError, KeyError, FileNotFoundError, RuntimeError) as err:
         message = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         print(f"regrasp {args.command}: error: {message}", file=sys.stderr)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 from pathlib import Path
 
 from regrasp_tamp.paths import SCENES_DIR
@@ -23,6 +24,23 @@ def print_json(data, out: str | None = None) -> None:
         Path(out).write_text(text + "\n")
     else:
         print(text)
+
+
+def check_output(path: str | None, option: str) -> None:
+    """Refuse an output path that cannot be written, before any work: a folder, or under a folder
+    that is read-only or is a file (missing folders are made when the file is written)."""
+    if path is None:
+        return
+    target = Path(path)
+    if target.is_dir():
+        raise ValueError(f"{option} {path}: is a folder, not a file")
+    parent = target.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise ValueError(f"{option} {path}: {parent} is a file, not a folder")
+    if not os.access(parent, os.W_OK) or (target.exists() and not os.access(target, os.W_OK)):
+        raise ValueError(f"{option} {path}: not writable")
 
 
 def planner_config(args, *overrides: str):

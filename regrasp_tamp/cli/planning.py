@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from regrasp_tamp.cli.common import planner_config, print_json
+from regrasp_tamp.cli.common import check_output, planner_config, print_json
 
 
 def scene_summary(station) -> dict:
@@ -134,6 +134,8 @@ def cmd_solve(args) -> int:
     from regrasp_tamp.planner import solve_regrasp
     from regrasp_tamp.scene import Scene
 
+    check_output(args.json, "--json")
+    check_output(args.html, "--html")
     scene = Scene.from_yaml(args.scene)
     config = planner_config(args, f"search.algorithm={args.search}",
                             f"certification.drake_check_plans={str(args.drake_check).lower()}")
@@ -187,6 +189,7 @@ def cmd_bench(args) -> int:
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
         raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
+    check_output(args.json, "--json")
     planner = planner_config(args, f"certification.drake_check_plans={str(args.drake_check).lower()}")
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
                                    closed_loop=args.closed_loop, planner=planner, models_dir=args.models,
