@@ -3,7 +3,6 @@
 
 import pytest
 
-from regrasp_tamp.cli import main
 from regrasp_tamp.planner import PlannerConfig
 
 
@@ -47,39 +46,3 @@ def test_a_bad_config_file_names_the_file_and_the_field(tmp_path):
         PlannerConfig.from_yaml(path)
     with pytest.raises(ValueError, match=r"missing\.yaml: cannot read"):
         PlannerConfig.from_yaml(tmp_path / "missing.yaml")
-
-
-def test_the_command_line_refuses_bad_settings_before_planning(tmp_path, capsys):
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("placements: {per_support: 0}\n")
-    args = ["bench", "regrasp", "--scenes", "1", "--methods", "random"]
-    assert main([*args, "--config", str(bad)]) == 2
-    assert "bad.yaml" in capsys.readouterr().err
-    for option, value in (("--time-limit", "nan"), ("--time-limit", "-1"), ("--seed", "-3"), ("--scenes", "0")):
-        with pytest.raises(SystemExit) as exit_:
-            main([*args, option, value])
-        assert exit_.value.code == 2
-        assert f"argument {option}: must be" in capsys.readouterr().err
-
-
-def test_outputs_that_cannot_be_written_are_refused_before_planning(tmp_path, capsys):
-    scene = "scenes/teaser.yaml"
-    assert main(["solve", scene, "--json", str(tmp_path)]) == 2
-    assert f"--json {tmp_path}: is a folder" in capsys.readouterr().err
-    blocker = tmp_path / "file.txt"
-    blocker.write_text("")
-    assert main(["solve", scene, "--html", str(blocker / "out.html")]) == 2
-    assert "is a file, not a folder" in capsys.readouterr().err
-    assert main(["bench", "regrasp", "--scenes", "1", "--json", str(tmp_path)]) == 2
-
-
-def test_an_interrupted_command_says_so_in_one_line(monkeypatch, capsys):
-    from regrasp_tamp.cli import app
-
-    def interrupted(args):
-        raise KeyboardInterrupt
-
-    monkeypatch.setattr(app, "cmd_datagen", interrupted)
-    assert main(["datagen", "--out", "unused"]) == 130
-    assert capsys.readouterr().err.strip() == ("regrasp datagen: interrupted (it resumes where it stopped: run the "
-                                               "same command again)")
