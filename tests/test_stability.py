@@ -166,3 +166,34 @@ def test_the_second_physics_process_gives_this_processs_tilt_verdicts(oracle, ph
         here = oracle.rest_pose(obj, support, X_SO, 0.05)
         there = pending.result()
         assert (here is None and there is None) or np.array_equal(here, there)
+
+
+def test_a_physics_worker_that_dies_is_reported_once_and_its_checks_run_here(oracle, monkeypatch, caplog):
+    """Killed mid-work, the worker's pending and later checks are simulated in this process, with the
+    answers this process finds; its loss is logged once."""
+    import logging
+    import time
+
+    from regrasp_tamp.physics import worker as stability_worker
+
+    own = stability_worker._Worker()  # not the session's: this one is killed
+    monkeypatch.setattr(stability_worker, "_worker", lambda: own)
+    deadline = time.monotonic() + 60.0
+    while not own.available() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert own.available(), "the physics worker did not start"
+    hammer = get_asset("hammer_00")
+    X_SO = pose([0, 0, 0.003], [0.2, 0, 0])
+    pending = stability_worker.in_worker("rest_pose", hammer, None, X_SO, 0.05)
+    own.process.kill()
+    own.process.wait()
+    with caplog.at_level(logging.WARNING, logger=stability_worker.__name__):
+        there = pending.result()
+        verdicts = stability_worker.tilt_verdicts(hammer, None, pose([0, 0, 0]), [0, 1, 2, 3], 3.0)
+        assert stability_worker.in_worker("rest_pose", hammer, None, X_SO, 0.05) is None
+    here = oracle.rest_pose(hammer, None, X_SO, 0.05)
+    assert (here is None and there is None) or np.array_equal(here, there)
+    assert verdicts == {axis: oracle.recovers_from_tilt(hammer, None, pose([0, 0, 0]), axis, tilt_deg=3.0)
+                        for axis in range(4)}
+    lost = [r for r in caplog.records if "physics worker" in r.getMessage()]
+    assert len(lost) == 1 and "has stopped" in lost[0].getMessage()

@@ -8,12 +8,15 @@ PyBullet's trials do not depend on what a process simulated before (each creates
 afresh), nor Drake's (each runs in a fresh context), so an answer of the second process is the one
 this process would have found, and the plans are the same with the worker, without it, or while it
 is still starting (everything is then simulated here). `REGRASP_PHYSICS_WORKER=0` turns it off.
+If the worker dies, that is logged once (its own output is in `physics_worker.log` in the cache
+folder) and its checks are simulated here from then on, with the same answers.
 """
 
 from __future__ import annotations
 
 import atexit
 import functools
+import logging
 import os
 import pickle
 import select
@@ -24,9 +27,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from regrasp_tamp.assets.library import Asset, get_asset
+from regrasp_tamp.paths import cache_dir
 from regrasp_tamp.physics.bullet import bullet_oracle
 
 _READY = b"ready\n"
+_log = logging.getLogger(__name__)
 
 
 class _Worker:
@@ -34,15 +39,19 @@ class _Worker:
     ready. Replies are kept by number until they are asked for."""
 
     def __init__(self):
-        self.process = subprocess.Popen([sys.executable, "-m", __name__], stdin=subprocess.PIPE,
-                                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        self.log_path = cache_dir() / "physics_worker.log"
+        with open(self.log_path, "ab") as log:
+            self.process = subprocess.Popen([sys.executable, "-m", __name__], stdin=subprocess.PIPE,
+                                            stdout=subprocess.PIPE, stderr=log)
         self.ready = False
+        self.lost = False
         self.sent = 0
         self.replies: dict[int, object] = {}
         atexit.register(self.close)
 
     def available(self) -> bool:
         if self.process.poll() is not None:
+            self.mark_lost()
             return False
         if not self.ready and select.select([self.process.stdout], [], [], 0)[0]:
             self.ready = self.process.stdout.readline() == _READY
@@ -59,6 +68,14 @@ class _Worker:
             replied, value = pickle.load(self.process.stdout)
             self.replies[replied] = value
         return self.replies.pop(number)
+
+    def mark_lost(self) -> None:
+        """Note (once, in the log) that the process has stopped: its checks run here from now on."""
+        if not self.lost:
+            self.lost = True
+            _log.warning("the physics worker (pid %d) has stopped (exit code %s; its output: %s); its checks run "
+                         "in this process from now on, with the same answers", self.process.pid,
+                         self.process.poll(), self.log_path)
 
     def close(self) -> None:
         if self.process.poll() is None:
@@ -107,6 +124,7 @@ class Pending:
         try:
             return self.worker.result(self.number)
         except (OSError, EOFError, pickle.UnpicklingError):
+            self.worker.mark_lost()
             return _run(*self.request)
 
 
@@ -119,6 +137,7 @@ def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, 
     try:
         return Pending(worker, (method, obj.name, support and support.name, X_SO, *args))
     except OSError:  # the worker has died
+        worker.mark_lost()
         return None
 
 
