@@ -37,7 +37,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--limit", type=count(1), metavar="K", help="only the first K pairs (quick runs)")
     p.add_argument("--stride", type=count(1), default=1, metavar="S", help="every S-th pair only (a spread subset)")
     p.add_argument("--seed", type=count(0), default=0)
-    p.add_argument("--stats", metavar="DIR", help="print counts per pair and label of an existing dataset")
+    p.add_argument("--stats", metavar="DIR", help="print counts per pair and label of an existing dataset, and check "
+                                                  "its shards against their recorded SHA-256")
+    p.add_argument("--verify", action="store_true", help="with --stats: also read every shard whole")
+    p.add_argument("--rebuild-manifest", metavar="DIR", help="write DIR/manifest.json anew from its shards")
     p.add_argument("--json", action="store_true", help="with --stats: print JSON")
     p.set_defaults(func=cmd_datagen)
 

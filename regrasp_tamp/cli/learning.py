@@ -22,16 +22,27 @@ def cmd_assets(args) -> int:
 
 
 def cmd_datagen(args) -> int:
-    from regrasp_tamp.placement.data import PlacementDataset
+    from regrasp_tamp.placement.data import PlacementDataset, rebuild_manifest
 
+    if args.rebuild_manifest:
+        manifest = rebuild_manifest(args.rebuild_manifest, args.split, args.seed)
+        print(f"{args.rebuild_manifest}/manifest.json: {len(manifest['pairs'])} pairs from the shards")
+        return 0
     if args.stats:
-        stats = PlacementDataset(args.stats).stats()
+        dataset = PlacementDataset(args.stats)
+        stats = dataset.stats()
+        bad = dataset.check_shards(full=args.verify)
         if args.json:
-            print_json(stats)
+            print_json({**stats, "bad_shards": bad})
         else:
             print(f"{stats['split']}: {stats['num_pairs']} pairs, {stats['total']['stable']} stable, "
                   f"{stats['total']['unstable']} unstable poses")
-        return 0
+        for problem in bad.values():
+            print(f"regrasp datagen: bad shard: {problem}", file=sys.stderr)
+        if bad:
+            print(f"regrasp datagen: {len(bad)} bad shards; `regrasp datagen --split {stats['split']} --out "
+                  f"{args.stats}` makes them again", file=sys.stderr)
+        return 1 if bad else 0
     if not args.out:
         raise ValueError("--out DIR is required to generate (or --stats DIR to summarise)")
     import time

@@ -10,7 +10,7 @@ shard; the run resumes by skipping written shards.
 
 from __future__ import annotations
 
-import json
+import logging
 import zlib
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -32,9 +32,12 @@ from regrasp_tamp.placement.data import (
     PairData,
     PlacementDataset,
     pair_key,
+    read_manifest,
+    shard_digest,
     write_manifest,
 )
 
+_log = logging.getLogger(__name__)
 NUM_VIEWS = 4
 NUM_POINTS = 1024
 
@@ -199,7 +202,7 @@ def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: in
     manifest_path = root / "manifest.json"
     manifest = {"version": FORMAT_VERSION, "split": split, "seed": seed, "pairs": {}}
     if manifest_path.exists():
-        previous = json.loads(manifest_path.read_text())
+        previous = read_manifest(root)
         if previous.get("split") != split or previous.get("seed") != seed:
             raise ValueError(f"{root} holds split {previous.get('split')} seed {previous.get('seed')}, "
                              f"not {split} seed {seed}")
@@ -218,15 +221,19 @@ def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: in
     for o, s in pairs:
         key = pair_key(o, s)
         shard = root / "shards" / f"{key}.npz"
-        if shard.exists() and key in manifest["pairs"]:
-            continue
+        entry = manifest["pairs"].get(key)
+        if shard.exists() and entry is not None:
+            if entry.get("sha256", shard_digest(shard)) == shard_digest(shard):
+                continue
+            _log.warning("%s differs from its recorded SHA-256 (truncated or changed): making it again", shard)
         todo.append((o, s, seed, config, shard))
     # Interleave categories, so that a partly generated split is already a fair sample of it.
     todo = [todo[i] for i in np.random.default_rng(seed).permutation(len(todo))]
     bar = tqdm(total=len(pairs), initial=len(pairs) - len(todo), desc=f"datagen {split}", unit="pair",
                disable=not progress)
     def record(key: str, counts: dict) -> None:
-        manifest["pairs"][key] = {"file": f"shards/{key}.npz", "counts": counts}
+        file = f"shards/{key}.npz"
+        manifest["pairs"][key] = {"file": file, "sha256": shard_digest(root / file), "counts": counts}
         write_manifest(root, manifest)
         bar.update()
 
