@@ -55,3 +55,24 @@ def test_counts_and_times_out_of_range_are_refused(argv, option, capsys):
         main(argv)
     assert exit_.value.code == 2
     assert f"argument {option}: must be" in capsys.readouterr().err
+
+
+def test_a_cloud_in_millimetres_is_refused_and_a_stray_point_does_not_blow_up_the_heightmap():
+    import numpy as np
+    import torch
+
+    from regrasp_tamp.placement.clearance import MAX_CELLS, SupportHeightmap
+    from regrasp_tamp.placement.sampler import check_cloud
+
+    rng = np.random.default_rng(0)
+    support = np.c_[rng.uniform(-0.1, 0.1, (500, 2)), np.zeros(500)]
+    with pytest.raises(ValueError, match=r"support cloud: spans 19\d units across.*millimetres"):
+        check_cloud(support * 1000.0, "support cloud", 64)
+    with pytest.raises(ValueError, match="are the points in metres"):
+        SupportHeightmap(torch.from_numpy((support * 1000.0).astype(np.float32)), 0.0025)
+    stray = np.vstack([support, [[50.0, 3.0, 0.0]]])  # one point 50 m away
+    assert check_cloud(stray, "support cloud", 64).shape == (501, 3)
+    heightmap = SupportHeightmap(torch.from_numpy(stray.astype(np.float32)), 0.0025)
+    clean = SupportHeightmap(torch.from_numpy(support.astype(np.float32)), 0.0025)
+    assert heightmap.shape == clean.shape and heightmap.shape[0] * heightmap.shape[1] < MAX_CELLS
+    assert torch.equal(heightmap.top, clean.top)

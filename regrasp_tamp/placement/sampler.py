@@ -25,6 +25,7 @@ from regrasp_tamp.placement.pointnet2 import fold_batch_norms
 
 MIN_OBJECT_POINTS = 32
 MIN_SUPPORT_POINTS = 64
+MAX_CLOUD_EXTENT_M = 2.0  # wider than any tabletop object or support (the table patch is 0.4 m)
 MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
 
 
@@ -49,6 +50,11 @@ def check_cloud(points, what: str, min_points: int) -> np.ndarray:
     bad = ~np.isfinite(points).all(axis=1)
     if bad.any():
         raise ValueError(f"{what}: {int(bad.sum())} of {len(points)} points are NaN or infinite")
+    lo, hi = np.percentile(points, [1, 99], axis=0)  # a stray point does not make a cloud wide
+    extent = float((hi - lo).max())
+    if extent > MAX_CLOUD_EXTENT_M:
+        raise ValueError(f"{what}: spans {extent:.3g} units across, implausible for a tabletop object in metres "
+                         f"(at most {MAX_CLOUD_EXTENT_M} m): are the points in millimetres?")
     return points
 
 
