@@ -2,8 +2,11 @@
 
     .venv/bin/python benchmarks/placement_diversity.py [--limit N] [--json OUT]
 
-Per (object, support) pair of the test split, with the issue's criterion (stable poses pairwise
-more than 3 cm *and* 30 deg apart, `placement_eval.diversity`):
+Per (object, support) pair of the test split, with the earlier strict criterion (stable poses
+pairwise more than 3 cm *and* 30 deg apart, `placement_eval.diversity_strict`) and, in the
+`*_released` columns, the released protocol's (`placement_eval.diversity`: a pose counts unless an
+already counted one is within 3 cm and 30 deg; the object's clouds and views are this script's,
+one view each, not the evaluation's fused ones):
 - `dataset`: the diversity of the dataset's own physics-labelled stable poses of the pair (its rest
   and perturbed poses, about 40 per pair): what the training labels themselves span;
 - `proposals`: of all 128 proposals (after CEM, before the 0.8 threshold), those the PyBullet
@@ -24,7 +27,7 @@ from tqdm import tqdm
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from regrasp_tamp.assets.library import get_asset  # noqa: E402
-from regrasp_tamp.learning.placement_eval import category_pair, diversity, observe_pair  # noqa: E402
+from regrasp_tamp.learning.placement_eval import category_pair, diversity, diversity_strict, observe_pair  # noqa: E402
 from regrasp_tamp.physics.bullet import BulletOracle  # noqa: E402
 from regrasp_tamp.placement import PlacementSampler  # noqa: E402
 from regrasp_tamp.placement.data import GROUND, PlacementDataset  # noqa: E402
@@ -42,11 +45,15 @@ def pair_row(sampler, dataset, oracle, object_name: str, support_name: str, seed
     stable = np.array([oracle.check(obj, support, X).stable for X in X_SO], dtype=bool)
     kept = out.all_scores[order] > 0.8
     return {"pair": f"{object_name}__{support_name}", "category_pair": category_pair(object_name, support_name),
-            "dataset_stable": int(len(stable_X_SO)), "dataset_diversity": diversity(stable_X_SO, p_Oc),
-            "proposals_stable": int(stable.sum()), "proposals_diversity": diversity(X_SO[stable], p_Oc),
-            "proposals_diversity_any": diversity(X_SO, p_Oc),
+            "dataset_stable": int(len(stable_X_SO)), "dataset_diversity": diversity_strict(stable_X_SO, p_Oc),
+            "proposals_stable": int(stable.sum()), "proposals_diversity": diversity_strict(X_SO[stable], p_Oc),
+            "proposals_diversity_any": diversity_strict(X_SO, p_Oc),
             "kept": int(kept.sum()), "kept_stable": int((kept & stable).sum()),
-            "kept_diversity": diversity(X_SO[kept & stable], p_Oc)}
+            "kept_diversity": diversity_strict(X_SO[kept & stable], p_Oc),
+            # The released rule on the object frame's pose in the support frame (the same distances as X_WO).
+            "dataset_diversity_released": diversity(stable_X_SO),
+            "proposals_diversity_released": diversity(X_SO[stable]),
+            "kept_diversity_released": diversity(X_SO[kept & stable])}
 
 
 def main() -> None:

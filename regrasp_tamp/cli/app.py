@@ -136,7 +136,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mask-error-mm", type=float, default=0.0,
                    help="segmentation error on both clouds: > 0 grows the masks, < 0 shrinks them (mm)")
     p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="round r uses seed SEED + r")
+    p.add_argument("--rounds", type=int, default=5,
+                   help="rounds of sampling per pair (default 5, the released protocol; 1 for quick checks)")
+    p.add_argument("--single-view", action="store_true",
+                   help="the earlier protocol's clouds (object view 0, support view 1) instead of views 0 and 1 "
+                        "fused for both (the release's)")
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_eval)
 

@@ -128,11 +128,15 @@ def cmd_eval(args) -> int:
     methods = [m.strip() for m in args.methods.split(",")]
     result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
                                 point_noise_m=args.point_noise_mm / 1000.0, mask_error_m=args.mask_error_mm / 1000.0,
-                                models_dir=args.models)
+                                models_dir=args.models, rounds=args.rounds,
+                                views=None if args.single_view else (0, 1))
     if args.json:
         print_json(result, args.json)
-    print(f"{'method':20s} accuracy diversity kept  time/sample()")
+    print(f"{result['pairs']} pairs x {result['rounds']} rounds")
+    print(f"{'method':20s} accuracy acc(all) pairs_kept  kept diversity div(strict) time/sample()")
     for method, s in result["summary"].items():
-        print(f"{method:20s} {s['accuracy']:8.3f} {s['diversity']:9.1f} {s['kept']:5.1f} "
+        accuracy = "     n/a" if s["accuracy"] is None else f"{s['accuracy']:8.3f}"
+        print(f"{method:20s} {accuracy} {s['accuracy_all_pairs']:8.3f} {s['pairs_with_kept']:10.1f} "
+              f"{s['kept']:5.1f} {s['diversity']:9.2f} {s['diversity_strict']:11.2f} "
               f"{s['median_sample_time_s']:8.3f} s")
     return 0

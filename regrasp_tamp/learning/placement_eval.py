@@ -1,10 +1,26 @@
-"""Placement evaluation on held-out pairs (paper, Tables 1 and A1): accuracy and diversity.
+"""Placement evaluation on held-out pairs (paper, Tables 1 and A1): accuracy and diversity, with
+the protocol of the paper's released evaluation code (`evaluate_poses.py`).
 
-For every test (object, support) pair: the object is observed (its view 0) resting on the table in
-one of its stable orientations, the support (its view 1) stands yawed elsewhere; a sampler draws
-128 placements, keeps those scored above 0.8, and the stability oracle judges every kept pose.
-Accuracy: stable fraction of the kept poses (0 when none is kept). Diversity: the size of a set of
-stable kept poses that pairwise differ by more than 3 cm in translation and 30 deg in rotation.
+For every test (object, support) pair and every round (seeds 0 .. rounds - 1): the object is
+observed resting on the table in one of its stable orientations, the support stands yawed
+elsewhere, each seen as its views 0 and 1 fused (the release's test clouds); a sampler draws 128
+placements, keeps those scored above 0.8, and the PyBullet stability oracle judges every kept pose.
+
+- accuracy of one (pair, round): the stable fraction of its kept poses, NaN when none is kept.
+  `accuracy` (the release's averaging): per category pair (support category, object category) the
+  mean over its pairs and rounds ignoring NaN (`nanmean`), then the mean over the category pairs
+  (one whose every (pair, round) kept nothing is left out; unlike the released script, a category
+  pair holding some NaN keeps its other values). `accuracy_all_pairs`: the same averaging with a
+  (pair, round) that kept nothing counted as 0. `pairs_with_kept`: pairs with at least one kept
+  pose, mean over rounds.
+- `diversity` (the release's `count_diff_pose`): the stable kept poses are taken in order (best
+  score first) and one is counted unless an already counted pose is the *same*, i.e. within 30 deg
+  of rotation **and** 3 cm of translation; two poses differ when either differs. The translation
+  compared is that of the predicted world-frame transform X_WO of the placed object, i.e. where
+  the origin of the object's asset frame O goes (the centre of the base of its bounding box, see
+  `assets.library`). `diversity_strict`: this project's earlier, stricter rule, poses pairwise
+  more than 3 cm apart (the object's bounding-box centre) **and** more than 30 deg apart.
+  Both are averaged like `accuracy_all_pairs` (per category pair, then over category pairs).
 """
 
 from __future__ import annotations
@@ -15,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import trimesh
-from scipy.spatial import ConvexHull
+from scipy.spatial import ConvexHull, QhullError
 from tqdm import tqdm
 
 from regrasp_tamp.assets.library import get_asset
@@ -26,29 +42,117 @@ from regrasp_tamp.placement.data import GROUND, PlacementDataset
 from regrasp_tamp.placement.geometry import translation, yaw_matrix
 from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, keep
 
+EVAL_VIEWS = (0, 1)  # the views fused into each cloud (the release's test clouds)
+
+
+class TopSurface:
+    """The observed top surface of a support cloud (world frame, z up) as a heightmap: the highest
+    point per `cell_m` cell, dilated to the 3 x 3 neighbouring cells; cells nobody saw are -inf."""
+
+    def __init__(self, points_W: np.ndarray, cell_m: float = 0.005):
+        self.cell_m = cell_m
+        self.lo = points_W[:, :2].min(axis=0) - cell_m
+        ij = self._cells(points_W[:, :2])
+        shape = tuple(ij.max(axis=0) + 2)
+        top = np.full(shape, -np.inf)
+        np.maximum.at(top, (ij[:, 0], ij[:, 1]), points_W[:, 2])
+        self.seen_cells = np.argwhere(np.isfinite(top))  # the cells a point fell in (before dilation)
+        padded = np.pad(top, 1, constant_values=-np.inf)
+        self.top = np.max([padded[1 + di:1 + di + shape[0], 1 + dj:1 + dj + shape[1]]
+                           for di in (-1, 0, 1) for dj in (-1, 0, 1)], axis=0)
+
+    def _cells(self, xy: np.ndarray) -> np.ndarray:
+        return np.floor((xy - self.lo) / self.cell_m).astype(int)
+
+    def height(self, xy: np.ndarray) -> np.ndarray:
+        """The top surface's height over each xy (N, 2); -inf over cells nobody saw."""
+        ij = self._cells(xy)
+        inside = (ij >= 0).all(axis=1) & (ij[:, 0] < self.top.shape[0]) & (ij[:, 1] < self.top.shape[1])
+        h = np.full(len(xy), -np.inf)
+        h[inside] = self.top[ij[inside, 0], ij[inside, 1]]
+        return h
+
+    def random_spot(self, rng: np.random.Generator) -> np.ndarray:
+        """An xy uniform over the surface seen from above."""
+        i, j = self.seen_cells[rng.integers(len(self.seen_cells))]
+        return self.lo + (np.array([i, j]) + rng.uniform(0, 1, 2)) * self.cell_m
+
+
+def support_margin(contacts_xy: np.ndarray, com_xy: np.ndarray) -> float:
+    """How far inside the convex hull of the contact points (xy) the centre of mass lies (m; < 0
+    outside, -inf for fewer than 3 points or collinear ones)."""
+    if len(contacts_xy) < 3:
+        return -np.inf
+    try:
+        hull = ConvexHull(contacts_xy)
+    except QhullError:
+        return -np.inf
+    return float(-(hull.equations[:, :2] @ com_xy + hull.equations[:, 2]).max())
+
 
 class AnalyticSampler:
-    """trimesh `compute_stable_poses` on the hull of the object's cloud, each resting pose set on
-    the support's top surface (the highest point of its cloud) at a random yaw and xy offset."""
+    """Resting poses of the object's cloud hull set on the support's observed top surface.
+
+    The object cloud is centred on its centroid and trimesh's `compute_stable_poses` gives the
+    resting orientations of its convex hull (with their probabilities). Each sample turns one of
+    them by a random yaw, puts its lowest point at z = 0 and its centre of mass (the hull's) at a
+    random spot of the support's top surface seen from above (`TopSurface`), and lowers it onto
+    the surface under it: the object rests at the height where its first point touches that
+    heightmap (cells nobody saw constrain nothing). A pose is accepted when the centre of mass lies
+    at least `min_margin_m` inside the convex hull of the points touching the surface (within
+    `contact_tol_m`); otherwise another (orientation, yaw, spot) is drawn, up to `tries` times, and
+    the best-supported one seen is kept. Every pose gets score 1 (no judge). The defaults (1 cm,
+    32 tries) were chosen on training pairs (docs/placement.md)."""
+
+    def __init__(self, tries: int = 32, contact_tol_m: float = 0.003, cell_m: float = 0.005,
+                 min_margin_m: float = 0.01):
+        self.tries, self.contact_tol_m, self.cell_m = tries, contact_tol_m, cell_m
+        self.min_margin_m = min_margin_m
 
     def sample(self, object_points, support_points, num_samples: int = 128, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:
         obj, sup = check_clouds(object_points, support_points)
         rng = np.random.default_rng(seed)
         start = time.perf_counter()
-        hull = trimesh.convex.convex_hull(obj)
-        transforms, probabilities = trimesh.poses.compute_stable_poses(hull, n_samples=1, threshold=0.0)
+        c_O = obj.mean(axis=0)
+        local = obj - c_O
+        hull = trimesh.convex.convex_hull(local)
+        with np.errstate(invalid="ignore"):  # trimesh's face probabilities can come out NaN
+            transforms, probabilities = trimesh.poses.compute_stable_poses(hull, n_samples=1, threshold=0.0)
         if len(transforms) == 0:
             transforms, probabilities = np.eye(4)[None], np.ones(1)
-        top = sup[:, 2].max()
-        centre = sup[:, :2].mean(axis=0)
-        radius = np.linalg.norm(sup[:, :2] - centre, axis=1).max()
+        probabilities = np.nan_to_num(np.asarray(probabilities, dtype=float), nan=0.0).clip(min=0.0)
+        if probabilities.sum() <= 0:
+            probabilities = np.ones(len(transforms))
+        p_com = hull.center_mass if hull.is_volume else local.mean(axis=0)
+        surface = TopSurface(sup, self.cell_m)
         poses = []
-        for k in rng.choice(len(transforms), num_samples, p=probabilities / probabilities.sum()):
-            T = yaw_matrix(rng.uniform(0, 2 * np.pi)) @ transforms[k]  # rests on z = 0
-            r, phi = 0.5 * radius * np.sqrt(rng.uniform()), rng.uniform(0, 2 * np.pi)
-            T = translation([centre[0] + r * np.cos(phi), centre[1] + r * np.sin(phi), top]) @ T
-            poses.append(T)
+        for _ in range(num_samples):
+            best, best_margin = None, -np.inf
+            for _ in range(self.tries):
+                k = rng.choice(len(transforms), p=probabilities / probabilities.sum())
+                R = yaw_matrix(rng.uniform(0, 2 * np.pi))[:3, :3] @ transforms[k][:3, :3]
+                q, com = local @ R.T, R @ p_com
+                offset = np.array([com[0], com[1], q[:, 2].min()])  # com over the origin, lowest point at 0
+                xy = surface.random_spot(rng)
+                placed = q - offset + [xy[0], xy[1], 0.0]
+                under = surface.height(placed[:, :2])
+                if not np.isfinite(under).any():
+                    continue
+                z = float((under - placed[:, 2]).max())  # first touch of the surface under it
+                touching = placed[under >= placed[:, 2] + z - self.contact_tol_m, :2]
+                margin = support_margin(touching, xy)
+                if best is None or margin > best_margin:
+                    T = np.eye(4)
+                    T[:3, :3], T[:3, 3] = R, [xy[0], xy[1], z] - offset - R @ c_O
+                    best, best_margin = T, margin
+                if margin > self.min_margin_m:
+                    break
+            if best is None:  # no spot under the object seen at all: rest on the highest point seen
+                T = np.eye(4)
+                T[:3, 3] = [*sup[:, :2].mean(axis=0), sup[:, 2].max() - local[:, 2].min()] - c_O
+                best = T
+            poses.append(best)
         return keep(np.array(poses), np.ones(num_samples), threshold, {"proposal": time.perf_counter() - start})
 
 
@@ -82,10 +186,18 @@ def mask_error(points_W: np.ndarray, error_m: float, rng: np.random.Generator, g
     return np.concatenate([points_W, np.column_stack([ring, np.full(len(ring), ground_z)])])
 
 
+def fused_views(views: np.ndarray, which: tuple[int, ...]) -> np.ndarray:
+    """The asset's partial views `which` (those the dataset has) concatenated into one cloud."""
+    chosen = sorted({v % len(views) for v in which})
+    return np.concatenate([views[v] for v in chosen])
+
+
 def observe_pair(dataset: PlacementDataset, object_name: str, support_name: str, point_noise_m: float = 0.0,
-                 seed: int = 0, mask_error_m: float = 0.0) -> Observation:
-    """The test scene of one pair, deterministic from (pair, seed); optional point noise and
-    segmentation error (`mask_error`) on both clouds."""
+                 seed: int = 0, mask_error_m: float = 0.0, object_views: tuple[int, ...] = (0,),
+                 support_views: tuple[int, ...] = (1,)) -> Observation:
+    """The test scene of one pair, deterministic from (pair, seed); each cloud fuses the asset's
+    views listed (the defaults, one view each, are the benchmarks'; the evaluation fuses
+    `EVAL_VIEWS`); optional point noise and segmentation error (`mask_error`) on both clouds."""
     rng = np.random.default_rng([seed, zlib.crc32(f"{object_name}|{support_name}".encode())])
     resting_key = f"{object_name}__{GROUND}"
     X_WO = np.eye(4)
@@ -96,7 +208,8 @@ def observe_pair(dataset: PlacementDataset, object_name: str, support_name: str,
             X_WO = stable[rng.integers(len(stable))].copy()
     X_WO = translation([0.35, 0.25, 0.0]) @ yaw_matrix(rng.uniform(0, 2 * np.pi)) @ X_WO
     X_WS = translation([0.5, -0.1, 0.0]) @ yaw_matrix(rng.uniform(0, 2 * np.pi))
-    p_O, p_S = dataset.views(object_name)[0], dataset.views(support_name)[1 % len(dataset.views(support_name))]
+    p_O = fused_views(dataset.views(object_name), object_views)
+    p_S = fused_views(dataset.views(support_name), support_views)
     obj = p_O @ X_WO[:3, :3].T + X_WO[:3, 3]
     sup = p_S @ X_WS[:3, :3].T + X_WS[:3, 3]
     obj, sup = mask_error(obj, mask_error_m, rng), mask_error(sup, mask_error_m, rng)
@@ -106,41 +219,68 @@ def observe_pair(dataset: PlacementDataset, object_name: str, support_name: str,
     return Observation(obj, sup, X_WO, X_WS)
 
 
-def diversity(X_SO: np.ndarray, p_Oc: np.ndarray, min_translation_m: float = 0.03,
-              min_rotation_deg: float = 30.0) -> int:
-    """Greedy count of poses that pairwise differ by > min_translation (of the object's centre) and
-    > min_rotation."""
+def same_pose(X_a: np.ndarray, X_b: np.ndarray, max_translation_m: float = 0.03,
+              max_rotation_deg: float = 30.0) -> bool:
+    """The release's `same_pose`: within `max_translation_m` (of the transforms' translations) and
+    within `max_rotation_deg`."""
+    t, r = pose_change(X_a, X_b)
+    return t <= max_translation_m and r <= max_rotation_deg
+
+
+def diversity(X: np.ndarray, max_translation_m: float = 0.03, max_rotation_deg: float = 30.0) -> int:
+    """The release's `count_diff_pose`: go through the poses X (K, 4, 4) in order and count one
+    unless an already counted pose is the same (`same_pose`: rotation <= 30 deg and translation of
+    the transforms <= 3 cm), so two poses differ when either differs. The evaluation passes the
+    placed object's world-frame transforms X_WO (any fixed frame gives the same count)."""
+    counted: list[np.ndarray] = []
+    for Y in X:
+        if not any(same_pose(Y, C, max_translation_m, max_rotation_deg) for C in counted):
+            counted.append(Y)
+    return len(counted)
+
+
+def diversity_strict(X_SO: np.ndarray, p_Oc: np.ndarray, min_translation_m: float = 0.03,
+                     min_rotation_deg: float = 30.0) -> int:
+    """This project's earlier rule: greedy count of poses that pairwise differ by more than
+    min_translation (of the object point p_Oc, its bounding-box centre) **and** more than
+    min_rotation (two poses 5 cm apart in the same orientation count once)."""
     chosen: list[np.ndarray] = []
     for X in X_SO:
         moved = X.copy()
         moved[:3, 3] = X[:3, :3] @ p_Oc + X[:3, 3]
-        if all(_differ(moved, Y, min_translation_m, min_rotation_deg) for Y in chosen):
+        if all(_differ_strictly(moved, Y, min_translation_m, min_rotation_deg) for Y in chosen):
             chosen.append(moved)
     return len(chosen)
 
 
-def _differ(a: np.ndarray, b: np.ndarray, dt: float, dr: float) -> bool:
+def _differ_strictly(a: np.ndarray, b: np.ndarray, dt: float, dr: float) -> bool:
     t, r = pose_change(a, b)
     return t > dt and r > dr
 
 
 def evaluate_pair(sampler, dataset: PlacementDataset, oracle: BulletOracle, object_name: str, support_name: str,
                   num_samples: int = 128, threshold: float = 0.8, seed: int = 0, point_noise_m: float = 0.0,
-                  mask_error_m: float = 0.0) -> dict:
-    obs = observe_pair(dataset, object_name, support_name, point_noise_m, seed, mask_error_m)
+                  mask_error_m: float = 0.0, views: tuple[int, ...] | None = EVAL_VIEWS) -> dict:
+    """One (pair, round): `accuracy` None when nothing is kept. `views`: fused into both clouds
+    (None: the earlier protocol, the object's view 0 and the support's view 1)."""
+    object_views, support_views = (views, views) if views is not None else ((0,), (1,))
+    obs = observe_pair(dataset, object_name, support_name, point_noise_m, seed, mask_error_m,
+                       object_views=object_views, support_views=support_views)
     start = time.perf_counter()
     out = sampler.sample(obs.object_points_W, obs.support_points_W, num_samples=num_samples, threshold=threshold,
                          seed=seed)
     sample_time = time.perf_counter() - start
     obj = get_asset(object_name)
     support = None if support_name == GROUND else get_asset(support_name)
-    X_SO = np.linalg.inv(obs.X_WS) @ out.poses @ obs.X_WO
+    X_WO = out.poses @ obs.X_WO  # the placed object, world frame
+    X_SO = np.linalg.inv(obs.X_WS) @ X_WO
     stable = np.array([oracle.check(obj, support, X).stable for X in X_SO], dtype=bool)
     return {
         "kept": int(len(X_SO)),
         "stable": int(stable.sum()),
-        "accuracy": float(stable.mean()) if len(stable) else 0.0,
-        "diversity": diversity(X_SO[stable], obj.mesh.bounds.mean(axis=0)),
+        "accuracy": float(stable.mean()) if len(stable) else None,
+        "diversity": diversity(X_WO[stable]),
+        "diversity_strict": diversity_strict(X_SO[stable], obj.mesh.bounds.mean(axis=0)),
         "sample_time_s": round(sample_time, 4),
         "timings_s": {k: round(v, 4) for k, v in out.timings_s.items()},
     }
@@ -148,6 +288,43 @@ def evaluate_pair(sampler, dataset: PlacementDataset, oracle: BulletOracle, obje
 
 def category_pair(object_name: str, support_name: str) -> str:
     return f"{support_name.rsplit('_', 1)[0]}-{object_name.rsplit('_', 1)[0]}"
+
+
+def _mean(values) -> float | None:
+    values = [v for v in values if v is not None and np.isfinite(v)]
+    return float(np.mean(values)) if values else None
+
+
+def summarise(rows: list[dict]) -> dict:
+    """The released averaging of one method's rows (one per (pair, round); `accuracy` None or NaN
+    when nothing was kept), with the category pair of each row in `category_pair`: per category
+    pair the mean over its rows (accuracy: ignoring the empty ones), then the mean over category
+    pairs. Returns the summary and the per-category values."""
+    by_category = {}
+    for cat in sorted({r["category_pair"] for r in rows}):
+        mine = [r for r in rows if r["category_pair"] == cat]
+        accuracy = [np.nan if r["accuracy"] is None else r["accuracy"] for r in mine]
+        rounds = {r.get("round", 0) for r in mine}
+        with_kept = {(r["pair"], r.get("round", 0)) for r in mine if r["kept"] > 0}
+        by_category[cat] = {
+            "accuracy": _mean(accuracy),  # nanmean; None when every row kept nothing
+            "accuracy_all_pairs": float(np.mean(np.nan_to_num(accuracy, nan=0.0))),
+            "diversity": float(np.mean([r["diversity"] for r in mine])),
+            "diversity_strict": float(np.mean([r["diversity_strict"] for r in mine])),
+            "kept": float(np.mean([r["kept"] for r in mine])),
+            "pairs": len({r["pair"] for r in mine}),
+            "pairs_with_kept": len(with_kept) / len(rounds),
+        }
+    cats = list(by_category.values())
+    summary = {
+        "accuracy": _mean([c["accuracy"] for c in cats]),
+        "accuracy_all_pairs": float(np.mean([c["accuracy_all_pairs"] for c in cats])),
+        "pairs_with_kept": float(sum(c["pairs_with_kept"] for c in cats)),
+        "kept": float(np.mean([r["kept"] for r in rows])),
+        "diversity": float(np.mean([c["diversity"] for c in cats])),
+        "diversity_strict": float(np.mean([c["diversity_strict"] for c in cats])),
+    }
+    return {"summary": summary, "by_category_pair": by_category}
 
 
 LEARNED_VARIANTS = {  # the shipped sampler with CEM, input turns or clearance changed (defaults where absent)
@@ -184,11 +361,19 @@ def make_samplers(methods: list[str], models_dir: str | None = None) -> dict:
     return out
 
 
+def _rounded(values: dict, digits: int = 4) -> dict:
+    return {k: (round(v, digits) if isinstance(v, float) else v) for k, v in values.items()}
+
+
 def evaluate_placement(dataset_dir: str, methods: list[str], limit: int | None = None, seed: int = 0,
                        point_noise_m: float = 0.0, include_ground: bool = False, mask_error_m: float = 0.0,
-                       models_dir: str | None = None) -> dict:
-    """Rows per (pair, method) and a summary per method and per category pair (`models_dir`: the
-    learned sampler's weights, default models/)."""
+                       models_dir: str | None = None, rounds: int = 1,
+                       views: tuple[int, ...] | None = EVAL_VIEWS) -> dict:
+    """Rows per (pair, round, method) and, per method, the summary and the values per category
+    pair (see the module doc); round r uses seed `seed + r`. `models_dir`: the learned sampler's
+    weights (default models/); `views`: see `evaluate_pair`."""
+    if rounds < 1:
+        raise ValueError(f"rounds must be at least 1, got {rounds}")
     dataset = PlacementDataset(dataset_dir)
     pairs = [dataset.pair(k) for k in dataset.pairs]
     pairs = [(p.object_name, p.support_name) for p in pairs if include_ground or p.support_name != GROUND]
@@ -197,25 +382,23 @@ def evaluate_placement(dataset_dir: str, methods: list[str], limit: int | None =
     samplers = make_samplers(methods, models_dir)
     oracle = BulletOracle()
     rows = []
-    for object_name, support_name in tqdm(pairs, desc="eval placement", unit="pair"):
+    jobs = [(r, o, s) for r in range(rounds) for o, s in pairs]
+    for r, object_name, support_name in tqdm(jobs, desc="eval placement", unit="pair"):
         for method, sampler in samplers.items():
-            row = evaluate_pair(sampler, dataset, oracle, object_name, support_name, seed=seed,
-                                point_noise_m=point_noise_m, mask_error_m=mask_error_m)
+            row = evaluate_pair(sampler, dataset, oracle, object_name, support_name, seed=seed + r,
+                                point_noise_m=point_noise_m, mask_error_m=mask_error_m, views=views)
             rows.append({"pair": f"{object_name}__{support_name}", "category_pair": category_pair(object_name,
                                                                                              support_name),
-                         "method": method, **row})
+                         "method": method, "round": r, "seed": seed + r, **row})
     summary, by_category = {}, {}
     for method in samplers:
         mine = [r for r in rows if r["method"] == method]
-        summary[method] = {"accuracy": round(float(np.mean([r["accuracy"] for r in mine])), 4),
-                           "diversity": round(float(np.mean([r["diversity"] for r in mine])), 2),
-                           "kept": round(float(np.mean([r["kept"] for r in mine])), 2),
+        result = summarise(mine)
+        summary[method] = {**_rounded(result["summary"]),
                            "median_sample_time_s": round(float(np.median([r["sample_time_s"] for r in mine])), 4)}
-        for cat in sorted({r["category_pair"] for r in mine}):
-            cat_rows = [r for r in mine if r["category_pair"] == cat]
-            by_category.setdefault(cat, {})[method] = {
-                "accuracy": round(float(np.mean([r["accuracy"] for r in cat_rows])), 3),
-                "diversity": round(float(np.mean([r["diversity"] for r in cat_rows])), 1),
-                "pairs": len(cat_rows)}
-    return {"split": dataset.split, "pairs": len(pairs), "point_noise_m": point_noise_m, "seed": seed,
+        for cat, values in result["by_category_pair"].items():
+            by_category.setdefault(cat, {})[method] = _rounded(values, 3)
+    return {"split": dataset.split, "pairs": len(pairs), "rounds": rounds, "seeds": [seed + r for r in range(rounds)],
+            "views": list(views) if views is not None else {"object": [0], "support": [1]},
+            "point_noise_m": point_noise_m, "mask_error_m": mask_error_m, "seed": seed,
             "summary": summary, "by_category_pair": by_category, "rows": rows}
