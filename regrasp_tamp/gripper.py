@@ -68,6 +68,12 @@ def grasp_from_X_OG(X_OG: np.ndarray, width: float) -> Grasp:
     return Grasp(c - 0.5 * width * x, c + 0.5 * width * x, z.copy())
 
 
+def grasp_in_frame(X_AO: np.ndarray, grasp: Grasp) -> Grasp:
+    """`grasp` (in O) expressed in frame A, given the pose X_AO of O in A (both body-fixed)."""
+    R, p = X_AO[:3, :3], X_AO[:3, 3]
+    return Grasp(R @ grasp.p_Op + p, R @ grasp.p_Oq + p, R @ grasp.d_O)
+
+
 def grasps_match(a: Grasp, b: Grasp, *, position_tol_m: float = 0.005, angle_tol_deg: float = 5.0) -> bool:
     """True when the contact points agree within `position_tol_m` (either finger order) and the
     approach directions within `angle_tol_deg`."""

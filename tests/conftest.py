@@ -25,12 +25,14 @@ def distance_to_mesh(mesh, points: np.ndarray) -> np.ndarray:
 
 @pytest.fixture(scope="session")
 def teaser_plan(teaser_path):
-    """The teaser scene and its plan with the default (learned) sampler (shared: planning takes a while)."""
+    """The teaser scene and its plan with the default (learned) sampler and the library's models
+    (shared: planning takes a while). The tests of the planner's and the execution's mechanisms use
+    it: they compare with physics on the true models; tests/test_perceived.py plans from perception."""
     from regrasp_tamp.planner import solve_regrasp
     from regrasp_tamp.scene import Scene
 
     scene = Scene.from_yaml(teaser_path)
-    return scene, solve_regrasp(scene, time_limit=120.0, seed=0)
+    return scene, solve_regrasp(scene, time_limit=120.0, seed=0, knowledge="models")
 
 
 @pytest.fixture(scope="session")

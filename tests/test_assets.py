@@ -48,7 +48,7 @@ def test_realistic_masses_and_frame_convention():
 
 
 def test_assets_cli_json(capsys):
-    assert main(["assets", "--json"]) == 0
+    assert main(["assets", "--json", "-"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert len(rows) == len(asset_library())
     assert set(rows[0]) == {"name", "category", "kind", "split", "mass_kg", "extents_m"}

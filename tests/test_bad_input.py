@@ -76,3 +76,94 @@ def test_a_cloud_in_millimetres_is_refused_and_a_stray_point_does_not_blow_up_th
     clean = SupportHeightmap(torch.from_numpy(support.astype(np.float32)), 0.0025)
     assert heightmap.shape == clean.shape and heightmap.shape[0] * heightmap.shape[1] < MAX_CELLS
     assert torch.equal(heightmap.top, clean.top)
+
+
+def _cloud_files(folder):
+    """A good object cloud and support cloud (NPY, metres: a 6 cm x 3 cm slab and a 30 cm square)."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    good_object = folder / "object.npy"
+    np.save(good_object, np.c_[rng.uniform(-0.03, 0.03, 400), rng.uniform(-0.015, 0.015, 400),
+                               rng.uniform(0.0, 0.01, 400)])
+    good_support = folder / "support.npy"
+    np.save(good_support, np.c_[rng.uniform(-0.15, 0.15, (800, 2)), np.zeros(800)])
+    return good_object, good_support
+
+
+@pytest.mark.parametrize("case, message", [
+    ("missing.npy", "point cloud file not found"),
+    ("folder.npy", "not a file"),
+    ("garbage.ply", "not a PLY file (it does not start with 'ply')"),
+    ("empty.pcd", "no points read (an empty or unreadable .pcd file)"),
+    ("corrupt.npy", "unreadable .npy file"),
+    ("words.npy", "holds <U5 values, not numbers"),
+    ("flat.npy", "expected an (N, 3) array, got shape (400, 2)"),
+    ("none.npy", "has 0 points"),
+    ("few.npy", "has 10 points, needs at least 32"),
+    ("nan.npy", "contains 1 NaN or infinite points"),
+    ("millimetres.npy", "are the points in millimetres?"),
+    ("cloud.txt", "unsupported point cloud format '.txt'"),
+])
+def test_place_names_the_bad_cloud_file(case, message, tmp_path, capsys):
+    import numpy as np
+
+    good_object, good_support = _cloud_files(tmp_path)
+    points = np.load(good_object)
+    bad = tmp_path / case
+    makers = {
+        "folder.npy": lambda: bad.mkdir(),
+        "garbage.ply": lambda: bad.write_text("not a ply file\n"),
+        "empty.pcd": lambda: bad.write_text(""),
+        "corrupt.npy": lambda: bad.write_bytes(good_object.read_bytes()[:60]),
+        "words.npy": lambda: np.save(bad, np.array(["a", "bb", "ccccc"])),
+        "flat.npy": lambda: np.save(bad, points[:, :2]),
+        "none.npy": lambda: np.save(bad, np.zeros((0, 3))),
+        "few.npy": lambda: np.save(bad, points[:10]),
+        "nan.npy": lambda: np.save(bad, np.vstack([points[:-1], [[np.nan, 0.0, 0.0]]])),
+        "millimetres.npy": lambda: np.save(bad, points * 1000.0),
+        "cloud.txt": lambda: bad.write_text("0 0 0\n"),
+    }
+    makers.get(case, lambda: None)()
+    json_out = tmp_path / "out.json"
+    assert main(["place", str(bad), str(good_support), "--json", str(json_out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"regrasp place: error: {bad}: " in err and message in err, err
+    assert not json_out.exists()  # nothing written
+
+
+def test_place_checks_the_support_cloud_and_its_options(tmp_path, capsys):
+    import numpy as np
+
+    good_object, good_support = _cloud_files(tmp_path)
+    small = tmp_path / "small_support.npy"
+    np.save(small, np.load(good_support)[:50])
+    assert main(["place", str(good_object), str(small)]) == 2
+    assert f"{small}: has 50 points, needs at least 64" in capsys.readouterr().err
+    for option, value in (("--threshold", "1.5"), ("--threshold", "nan"), ("--num", "0"), ("--num", "2.5"),
+                          ("--seed", "-1"), ("--turns", "0")):
+        with pytest.raises(SystemExit) as exit_:
+            main(["place", str(good_object), str(good_support), option, value])
+        assert exit_.value.code == 2
+        assert f"argument {option}: must be" in capsys.readouterr().err
+
+
+def test_an_own_object_in_millimetres_and_a_floating_object_are_refused_in_one_line(tmp_path, capsys):
+    """Issue #38's mesh in the wrong units and #41's floating object: exit 2, one line naming the field."""
+    import yaml
+
+    from regrasp_tamp.paths import REPO_ROOT
+
+    base = yaml.safe_load((REPO_ROOT / "examples" / "mallet.yaml").read_text())
+    base["objects"][0]["mesh"] = str(REPO_ROOT / "examples" / "mallet.stl")
+    for change, words in (({"scale": 1000.0}, "objects[0].mesh: 'mallet.stl' is 150 m across"),
+                          ({"grasp": None, "X_WO": {"translation": [0.45, 0.0, 0.05]}},
+                           "objects[0] 'mallet': floats 50.0 mm above the table top")):
+        data = yaml.safe_load(yaml.safe_dump(base))
+        data["objects"][0].update(change)
+        data["objects"][0] = {k: v for k, v in data["objects"][0].items() if v is not None}
+        path = tmp_path / "own.yaml"
+        path.write_text(yaml.safe_dump(data))
+        assert main(["scene", str(path)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert words in err and str(path) in err and "\n" not in err, err

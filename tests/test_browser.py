@@ -1,9 +1,10 @@
 """The exported MeshCat HTML renders the scene, robot included, in a real headless Chromium.
 
-Every screenshot is compared with one of an empty MeshCat page (the same viewer: background,
-grid and axes, no scene), rendered by the same browser, so the checks do not depend on the
-viewer's exact colours. The checks are shown to reject a blank page, an empty MeshCat page and a
-scene whose robot was deleted.
+Every screenshot is compared with one of an empty MeshCat page (the same viewer and camera:
+background, grid and axes, no scene), rendered by the same browser, so the checks do not depend
+on the viewer's exact colours. The checks are shown to reject a blank page, an empty MeshCat page
+and a scene whose robot was deleted; the framing check (the scene fills a fair part of the view)
+is shown to reject MeshCat's default camera. `regrasp place`'s page is opened too.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from regrasp_tamp.cli import main as regrasp
 from regrasp_tamp.paths import SCENES_DIR
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.station import StationConfig, build_station
-from regrasp_tamp.sim.visualization import export_html, start_meshcat
+from regrasp_tamp.sim.visualization import export_html, frame_workspace, start_meshcat
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 # Skipped without Chromium, except in CI (`.ci/run` sets REGRASP_CI=1 and installs it), where that fails.
@@ -32,12 +33,15 @@ pytestmark = pytest.mark.skipif(
     CHROMIUM is None, reason="headless Chromium is not installed (`apt-get install chromium`; .ci/run does it)")
 
 WINDOW = (800, 600)  # width, height in pixels
-# Where the UR5's upper arm appears in MeshCat's default view of the station (fractions of the
-# image: rows, columns); it lies above the table top, so the table and the objects are outside it.
-ROBOT_BOX = ((0.36, 0.465), (0.45, 0.58))
+# Where the UR5's upper arm and forearm appear in the station's view (`frame_workspace`; fractions
+# of the image: rows, columns); above the table top, so the table and the objects are outside it.
+ROBOT_BOX = ((0.30, 0.40), (0.27, 0.50))
 CHANGED = 16  # a pixel differs from the empty viewer by more than this in some channel (0-255)
-MIN_SCENE_PIXELS = 5000  # the tabletop scene changes ~9900 pixels of 480000
-MIN_ROBOT_PIXELS = 300  # in ROBOT_BOX: ~1300 with the robot, 0 without
+# The tabletop scene changes 26.7 % of the 480000 pixels framed on the workspace, 2.1 % in
+# MeshCat's default view (the arm a small figure mid-screen).
+MIN_SCENE_FRACTION = 0.15
+MIN_SCENE_PIXELS = int(MIN_SCENE_FRACTION * WINDOW[0] * WINDOW[1])
+MIN_ROBOT_PIXELS = 2000  # in ROBOT_BOX: ~7300 with the robot, 0 without
 MIN_VIEWER_MATCH = 0.95  # of the top sixth of the image (sky only) equals the empty viewer
 
 
@@ -80,26 +84,39 @@ def shows_scene_and_robot(checks: dict) -> bool:
             and checks["robot_pixels"] >= MIN_ROBOT_PIXELS)
 
 
+def scene_fraction(shot: np.ndarray, empty: np.ndarray) -> float:
+    """The fraction of the image that differs from the empty viewer (seen with the same camera)."""
+    return float((np.abs(shot.astype(int) - empty.astype(int)).max(axis=-1) > CHANGED).mean())
+
+
 @pytest.fixture(scope="module")
 def shots(tmp_path_factory) -> dict[str, np.ndarray]:
     """Screenshots of: the `regrasp scene --html` export, the same station without its robot, that
-    MeshCat emptied, a fresh MeshCat's export and a blank page."""
+    MeshCat emptied, a fresh MeshCat's export (framed as the station is) and a blank page; and the
+    station in MeshCat's default view, and that view emptied."""
     out = tmp_path_factory.mktemp("browser")
     assert regrasp(["scene", str(SCENES_DIR / "tabletop.yaml"), "--html", str(out / "scene.html")]) == 0
 
-    meshcat = start_meshcat(None)
-    station = build_station(Scene.from_yaml(SCENES_DIR / "tabletop.yaml"), StationConfig(cameras=False),
-                            meshcat=meshcat)
-    station.diagram.ForcedPublish(station.diagram.CreateDefaultContext())
-    for model in ("ur5", "gripper"):
-        assert meshcat.HasPath(f"station/{model}")
-        meshcat.Delete(f"station/{model}")
-    export_html(meshcat, out / "no_robot.html")
-    meshcat.Delete()  # everything the station drew; the viewer's background, grid and axes stay
-    export_html(meshcat, out / "empty.html")
-    export_html(Meshcat(), out / "fresh.html")
+    scene = Scene.from_yaml(SCENES_DIR / "tabletop.yaml")
+    for framed in (True, False):
+        meshcat = start_meshcat(None)
+        if framed:
+            frame_workspace(meshcat, scene)
+        station = build_station(scene, StationConfig(cameras=False), meshcat=meshcat)
+        station.diagram.ForcedPublish(station.diagram.CreateDefaultContext())
+        if framed:
+            for model in ("ur5", "gripper"):
+                assert meshcat.HasPath(f"station/{model}")
+                meshcat.Delete(f"station/{model}")
+        export_html(meshcat, out / ("no_robot.html" if framed else "default_view.html"))
+        meshcat.Delete()  # everything the station drew; the viewer's background, grid and axes stay
+        export_html(meshcat, out / ("empty.html" if framed else "default_view_empty.html"))
+    fresh = Meshcat()
+    frame_workspace(fresh, scene)
+    export_html(fresh, out / "fresh.html")
     (out / "blank.html").write_text("<!DOCTYPE html><html><body></body></html>\n")
-    return {name: screenshot(out / f"{name}.html") for name in ("scene", "no_robot", "empty", "fresh", "blank")}
+    names = ("scene", "no_robot", "empty", "fresh", "blank", "default_view", "default_view_empty")
+    return {name: screenshot(out / f"{name}.html") for name in names}
 
 
 def test_exported_scene_renders_with_the_robot(shots):
@@ -124,16 +141,77 @@ def test_checks_reject_blank_empty_and_robotless_pages(shots):
     assert shows_scene_and_robot(render_checks(shots["scene"], empty))
 
 
+def test_the_view_opens_framed_on_the_workspace(shots):
+    framed = scene_fraction(shots["scene"], shots["empty"])
+    default = scene_fraction(shots["default_view"], shots["default_view_empty"])
+    assert framed >= MIN_SCENE_FRACTION, f"the scene fills only {framed:.1%} of the view"
+    assert default < MIN_SCENE_FRACTION / 3, f"MeshCat's default view: {default:.1%} (the check would not tell)"
+
+
+def test_the_replay_opens_framed_on_the_workspace(shots, tmp_path):
+    from regrasp_tamp.plan import Plan
+    from regrasp_tamp.sim.playback import record_plan
+
+    scene = Scene.from_yaml(SCENES_DIR / "teaser.yaml")  # the tabletop's table and robot: the same view
+    meshcat = Meshcat()
+    record_plan(Plan(scene.name, True), scene, meshcat)
+    fraction = scene_fraction(screenshot(export_html(meshcat, tmp_path / "replay.html")), shots["empty"])
+    assert fraction >= MIN_SCENE_FRACTION, f"the replay's scene fills only {fraction:.1%} of the view"
+
+
 def test_step_label_panel_is_drawn(shots, tmp_path):
     from regrasp_tamp.sim.visualization import show_step_label
 
     meshcat = start_meshcat(None)
+    frame_workspace(meshcat, Scene.from_yaml(SCENES_DIR / "tabletop.yaml"))  # the replay's view
     show_step_label(meshcat, "2/5 place spoon on mug", tmp_path / "labels")
     shot = screenshot(export_html(meshcat, tmp_path / "label.html"))
     changed = np.abs(shot.astype(int) - shots["empty"].astype(int)).max(axis=-1) > CHANGED
     rows, cols = np.nonzero(changed)
-    assert changed.sum() > 800, "the label panel is not in the default view"
+    assert changed.sum() > 800, "the label panel is not in the replay's view"
     assert cols.max() - cols.min() > 4 * (rows.max() - rows.min()) > 0  # a wide panel, as a line of text is
     value = shot.max(axis=-1).astype(int)
     letters = changed & (value < np.median(value[changed]) - 30)  # darker than the panel around them
     assert letters.sum() > 50
+
+
+def test_the_place_command_page_shows_the_best_placements(tmp_path):
+    """`regrasp place` on clouds sampled from two library meshes (in W: a spoon lying on the table,
+    a box beside it), its page opened: every placement's object cloud (green: scored above 0.8) is
+    drawn, one beside the other, where the same page without them has none."""
+    import json
+
+    import trimesh
+
+    from regrasp_tamp.assets.library import get_asset
+    from regrasp_tamp.cli.place import load_cloud, placement_view
+
+    def sampled(name: str, p_W, seed: int) -> np.ndarray:
+        points, _ = trimesh.sample.sample_surface(get_asset(name).mesh, 1500, seed=seed)
+        return np.asarray(points) + np.asarray(p_W)
+
+    np.save(tmp_path / "spoon.npy", sampled("spoon_05", [0.30, 0.25, 0.0], 0))
+    np.save(tmp_path / "box.npy", sampled("box_08", [0.50, -0.10, 0.0], 1))
+    html, out = tmp_path / "place.html", tmp_path / "place.json"
+    shown = 4
+    assert regrasp(["place", str(tmp_path / "spoon.npy"), str(tmp_path / "box.npy"), "--num", "64",
+                    "--show", str(shown), "--json", str(out), "--html", str(html)]) == 0
+    result = json.loads(out.read_text())
+    assert result["kept"] >= shown and all(p["score"] > 0.8 for p in result["placements"])
+
+    view = placement_view(load_cloud(str(tmp_path / "spoon.npy"), 32), load_cloud(str(tmp_path / "box.npy"), 64),
+                          np.array([p["X"] for p in result["placements"][:shown]]), np.ones(shown))
+    view.Delete("placements")
+    empty = screenshot(export_html(view, tmp_path / "place_empty.html"))
+    shot = screenshot(html)
+
+    def green(image: np.ndarray) -> np.ndarray:
+        rgb = image.astype(int)
+        return (rgb[..., 1] - rgb[..., 0] > 60) & (rgb[..., 1] - rgb[..., 2] > 60)
+
+    assert green(empty).sum() == 0
+    cols = np.nonzero(green(shot).any(axis=0))[0]
+    assert green(shot).sum() > 500, f"{green(shot).sum()} green pixels"
+    groups = 1 + int((np.diff(cols) > 10).sum())  # column runs of green, one per support copy
+    assert groups == shown, f"{groups} groups of green columns for {shown} placements"
+    assert scene_fraction(shot, empty) > 0.05

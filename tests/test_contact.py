@@ -8,8 +8,8 @@ from regrasp_tamp.assets.library import asset_library, get_asset
 from regrasp_tamp.manip.contact import Polytope, ray_hits, settle, vertical_clearance
 
 
-def _first(prefix: str) -> str:
-    return next(name for name in sorted(asset_library()) if name.startswith(prefix))
+def _first(prefix: str):
+    return get_asset(next(name for name in sorted(asset_library()) if name.startswith(prefix)))
 
 
 def _at(z: float, x: float = 0.4) -> np.ndarray:
@@ -31,7 +31,7 @@ def test_ray_hits_a_unit_box_exactly():
 
 def test_settle_drops_a_floating_object_onto_the_table_and_lifts_a_sunk_one():
     spoon = _first("spoon")
-    lowest = get_asset(spoon).mesh.vertices[:, 2].min()
+    lowest = spoon.mesh.vertices[:, 2].min()
     for z in (0.02 - lowest, -0.01 - lowest):
         X = settle(spoon, _at(z), [], 0.0, gap_m=0.002)
         assert X is not None
@@ -44,12 +44,12 @@ def test_settle_drops_a_floating_object_onto_the_table_and_lifts_a_sunk_one():
 def test_settle_rests_on_the_support_not_through_it():
     spoon, bowl = _first("spoon"), _first("bowl")
     X_WB = _at(0.0)
-    top = get_asset(bowl).mesh.vertices[:, 2].max()
+    top = bowl.mesh.vertices[:, 2].max()
     X = settle(spoon, _at(top + 0.01), [(bowl, X_WB)], 0.0, gap_m=0.002, max_shift_m=0.2)
     assert X is not None
     gap, depth = vertical_clearance(spoon, X, [(bowl, X_WB)], 0.0)
     assert depth == 0.0 and gap == pytest.approx(0.002, abs=1e-6)
-    lowest = (get_asset(spoon).mesh.vertices + X[:3, 3])[:, 2].min()
+    lowest = (spoon.mesh.vertices + X[:3, 3])[:, 2].min()
     assert lowest > 0.002 + 1e-4  # held up by the bowl, not lying on the table under it
 
 
@@ -62,7 +62,7 @@ def test_settle_refuses_long_drops_and_empty_space():
 def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
     """`vertical_clearance` casts every (vertex, nearby part) pair in one pass; the same gap and depth
     come from `ray_hits` of every vertex through every part, one part at a time."""
-    from regrasp_tamp.manip.contact import asset_polytopes
+    from regrasp_tamp.manip.contact import model_polytopes
 
     spoon, bowl = _first("spoon"), _first("bowl")
     X_WB = _at(0.0)
@@ -75,7 +75,7 @@ def test_clearance_over_all_parts_at_once_matches_casting_part_by_part():
         def posed(name, X_WO):
             R, p = X_WO[:3, :3], X_WO[:3, 3]
             return [Polytope(P.normals @ R.T, P.offsets + P.normals @ R.T @ p, P.vertices @ R.T + p)
-                    for P in asset_polytopes(name)]
+                    for P in model_polytopes(name)]
 
         free, stuck = np.inf, 0.0
         for points, u, polys in ((np.concatenate([P.vertices for P in posed(spoon, X)]), np.array([0, 0, -1.0]),

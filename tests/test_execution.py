@@ -47,7 +47,7 @@ def teaser_execution(teaser) -> Execution:
 @pytest.fixture(scope="module")
 def box_pick() -> tuple[Scene, Plan]:
     scene = Scene.from_dict(BOX_SCENE)
-    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=60, seed=0)
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=60, seed=0, knowledge="models")
     assert plan.success and [s.kind for s in plan.steps] == ["pick"], plan.summary_lines()
     return scene, plan
 
@@ -170,7 +170,7 @@ def test_drift_stops_the_run_and_the_state_becomes_a_scene(teaser):
         np.testing.assert_allclose(obj.X_WO, run.final_X_WO[obj.name])
     assert abs(state.object("spoon").X_WO[2, 3] - run.steps[0].X_WO_actual[2, 3]) < 1e-9
     # Without re-aims and re-plans the closed loop is the open-loop run.
-    once = execute_closed_loop(plan, scene, max_replans=0, reaim=False)
+    once = execute_closed_loop(plan, scene, max_replans=0, reaim=False, knowledge="models")
     assert len(once.segments) == 1 and once.success == execute(plan, scene).success
 
 

@@ -304,7 +304,7 @@ def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
     from scipy.spatial import cKDTree
 
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.planner.streams import GraspStream, StageTimer
     from regrasp_tamp.sim.perception import observe_scene
 

@@ -160,7 +160,7 @@ def test_held_object_moves_with_the_gripper(world):
         assert contacts[0].other_body in ("bowl", "box")
         # the held object's own body is out of the scene, and the hulls cover its pieces
         assert world.object_pose("spoon")[2, 3] < -5.0
-        assert len(held_object_hulls("spoon_05")) <= 4
+        assert len(held_object_hulls(get_asset("spoon_05"))) <= 4
     assert world.held is None and world.gripper_opening_m == pytest.approx(GRIPPER_MAX_OPENING_M)
     assert world.object_pose("spoon")[2, 3] == pytest.approx(0.0)
 
@@ -189,11 +189,12 @@ def test_the_held_hulls_cuts_are_kept_on_disk_and_cover_every_part_once(tmp_path
     from regrasp_tamp.manip import held_shapes
 
     monkeypatch.setattr(held_shapes, "cache_dir", lambda: tmp_path)
-    asset = next(name for name in ("corkscrew_00", "spoon_05") if len(get_asset(name).parts) > 4)
+    asset = next(get_asset(name) for name in ("corkscrew_00", "spoon_05") if len(get_asset(name).parts) > 4)
     cuts = held_shapes._hull_cuts(asset, 4)
     [cached] = list(tmp_path.rglob("held_hulls_*.json"))
-    assert len(cuts) == 4 and cuts[0][0] == 0 and cuts[-1][1] == len(get_asset(asset).parts)
+    assert cached.parent == tmp_path / asset.cache_folder
+    assert len(cuts) == 4 and cuts[0][0] == 0 and cuts[-1][1] == len(asset.parts)
     assert all(a[1] == b[0] and a[0] < a[1] for a, b in zip(cuts, cuts[1:]))
-    other = [(0, 1), (1, 2), (2, 3), (3, len(get_asset(asset).parts))]
+    other = [(0, 1), (1, 2), (2, 3), (3, len(asset.parts))]
     cached.write_text(json.dumps(other))
     assert held_shapes._hull_cuts(asset, 4) == other  # read back, not chosen again

@@ -142,7 +142,7 @@ def test_plan_is_reproducible_under_a_seed(teaser_plan):
     q_far = plan.steps[0].trajectory.q[-1]
     between = plan_motion(CollisionWorld(scene), plan.steps[-1].trajectory.q[-1], q_far)
     assert between.failure is None and len(between.waypoints) >= 2, between.message
-    again = solve_regrasp(scene, time_limit=120.0, seed=0)
+    again = solve_regrasp(scene, time_limit=120.0, seed=0, knowledge="models")
     assert [(s.kind, s.object_name, s.support) for s in again.steps] == \
         [(s.kind, s.object_name, s.support) for s in plan.steps]
     for a, b in zip(again.steps, plan.steps):
@@ -160,12 +160,12 @@ def test_an_object_the_cameras_barely_see_is_left_out_and_a_barely_seen_target_f
     scene = Scene.from_yaml(teaser_path)
     _, clouds = observe_scene(scene)
     hidden_mug = {**clouds, "mug": clouds["mug"][:40]}
-    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=15.0, clouds_W=hidden_mug)
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), time_limit=15.0, clouds_W=hidden_mug, knowledge="models")
     assert "40 points" in plan.graph["unusable"]["support"]["mug"]
     assert "mug" not in plan.graph["unusable"]["moved"]  # it may still be moved
     assert all(step.support != "mug" for step in plan.steps)
     hidden_spoon = {**clouds, "spoon": clouds["spoon"][:10]}
-    plan = solve_regrasp(scene, sampler=HeuristicSampler(), clouds_W=hidden_spoon)
+    plan = solve_regrasp(scene, sampler=HeuristicSampler(), clouds_W=hidden_spoon, knowledge="models")
     assert not plan.success and plan.reason.startswith("'spoon' cannot be planned with: the cameras see 10 points")
 
 
@@ -196,10 +196,10 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
 def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
     """At the start of a benchmark scene, the target's picks screened where it lies serve a small move
     on the table; a pose out of the arm's reach has no pick, and nothing is checked in full for it."""
+    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.plan import Placement, Support
     from regrasp_tamp.planner import PlannerConfig
-    from regrasp_tamp.planner.models import library_models
     from regrasp_tamp.planner.search import RegraspSearch
     from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.sim.perception import observe_scene
@@ -241,16 +241,16 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
     scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
     sampler = make_sampler("learned")
     cloud = PlannerConfig().with_overrides(["grasps.source=cloud", "grasps.fallback_table_clearance_m=null"])
-    dry = solve_regrasp(scene, sampler=sampler, time_limit=60,
+    dry = solve_regrasp(scene, sampler=sampler, time_limit=60, knowledge="models",
                         config=cloud.with_overrides(["grasps.fallback_com_offset_m=null"]))
     assert not dry.success and "ran dry" in dry.reason and dry.graph["searches"] == 1
-    plan = solve_regrasp(scene, sampler=sampler, time_limit=60, config=cloud)
+    plan = solve_regrasp(scene, sampler=sampler, time_limit=60, config=cloud, knowledge="models")
     assert plan.success, plan.reason
     assert plan.graph["searches"] == 2
     p_OScm = get_asset(scene.object(scene.target_object).asset).p_OScm
     offsets = [axis_distance(s.grasp, p_OScm) for s in plan.steps if s.kind == "pick" and s.object_name == "target"]
     assert max(offsets) > PlannerConfig().grasps.max_com_offset_m
-    with_model = solve_regrasp(scene, sampler=sampler, time_limit=60)
+    with_model = solve_regrasp(scene, sampler=sampler, time_limit=60, knowledge="models")
     assert with_model.success and with_model.graph["searches"] == 1, with_model.reason
 
 
@@ -266,7 +266,7 @@ def test_dry_streams_search_again_with_the_fingers_nearer_the_table():
     from regrasp_tamp.planner import PlannerConfig
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_19.yaml")
-    plan = solve_regrasp(scene, time_limit=60)
+    plan = solve_regrasp(scene, time_limit=60, knowledge="models")
     assert plan.success, plan.reason
     assert plan.graph["searches"] == 2
     first = plan.steps[0]
@@ -289,11 +289,11 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     the target grasp is a valid operation), the bridge grasps that pass their screen at one of them,
     offers the goals while their mug stands where it started, and counts the placements still
     needed in the best-first key. A scene steered over resting faces (bench_25) is left alone."""
+    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.plan import Node
     from regrasp_tamp.planner import PlannerConfig
-    from regrasp_tamp.planner.models import library_models
     from regrasp_tamp.planner.search import RegraspSearch
     from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.sim.perception import observe_scene
@@ -343,11 +343,11 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
     learned generator does not propose there (it puts the spatula on the box's floor). Seeds, the
     spatula turned so that the target grasp comes from above and dropped onto the box at a lattice
     of spots and turns, judged by the sampler's classifier, hold goals; without them none is found."""
+    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig
     from regrasp_tamp.planner.goal_steering import seed_poses
-    from regrasp_tamp.planner.models import library_models
     from regrasp_tamp.planner.search import RegraspSearch
     from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.sim.perception import observe_scene
@@ -370,7 +370,7 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
         assert search.goal_operation(search.goals.with_target_at(root, goal)) is not None
     assert search.goals.bridges
 
-    target, box = search.models[search.target], search.models["box_1"].name
+    target, box = search.models[search.target], search.models["box_1"]
     R_WO = search.views(root, search.target, on_table=False)[1][:3, :3]
     table_z = float(scene.X_WT[2, 3])
     seeds = seed_poses(target, [R_WO], clouds["box_1"], [(box, observed["box_1"])], table_z, yaws=4, grid=3)
@@ -392,7 +392,7 @@ def test_a_pick_of_what_the_plan_placed_aims_where_drake_lets_it_rest():
     from regrasp_tamp.planner.plan_check import recheck_plan
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_09.yaml")
-    plan = solve_regrasp(scene, time_limit=60.0, seed=0)
+    plan = solve_regrasp(scene, time_limit=60.0, seed=0, knowledge="models")
     assert plan.success, plan.reason
     place, pick = plan.steps[-2:]
     assert (place.kind, pick.kind, place.object_name, pick.object_name) == ("place", "pick", *2 * [scene.target_object])

@@ -132,7 +132,7 @@ def test_held_object_sits_between_the_fingers(teaser_path):
 
 def test_scene_cli_json_and_html(teaser_path, tmp_path, capsys):
     html = tmp_path / "scene.html"
-    assert main(["scene", str(teaser_path), "--json", "--html", str(html)]) == 0
+    assert main(["scene", str(teaser_path), "--json", "-", "--html", str(html)]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["robot_joints"] == ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
                                        "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
@@ -147,3 +147,117 @@ def test_scene_cli_error_is_one_line(tmp_path, capsys):
     assert main(["scene", str(tmp_path / "missing.yaml")]) == 2
     err = capsys.readouterr().err.strip()
     assert "scene file not found" in err and "\n" not in err
+
+
+# ---- own objects, the table's size, layouts that move, objects that are not at rest (#38, #41) ----
+
+
+def test_an_own_object_the_table_size_and_settle_round_trip(tmp_path):
+    from regrasp_tamp.paths import REPO_ROOT
+
+    data = {"name": "own", "table": {"size_m": [1.8, 0.9]},
+            "objects": [{"name": "mallet", "mesh": str(REPO_ROOT / "examples" / "mallet.stl"), "scale": 1.0,
+                         "mass_kg": 0.3, "com_m": [0.01, 0.0, 0.02], "settle": True,
+                         "X_WO": {"translation": [0.45, 0.0, 0.01]}}],
+            "target": {"object": "mallet", "grasp": {"p": [0, -0.01, 0.01], "q": [0, 0.01, 0.01], "d": [0, 0, -1]}}}
+    path = _write(tmp_path, data)
+    scene = Scene.from_yaml(path)
+    mallet = scene.object("mallet")
+    assert scene.table_size_m == (1.8, 0.9) and mallet.settle and mallet.source.mass_kg == 0.3
+    assert mallet.source.com_m == (0.01, 0.0, 0.02) and mallet.asset.startswith("mallet_")
+    again_path = tmp_path / "sub" / "again.yaml"  # elsewhere: the mesh's path still resolves
+    again_path.parent.mkdir()
+    again_path.write_text(scene.to_yaml())
+    again = Scene.from_yaml(again_path)
+    assert again.to_dict() == scene.to_dict() and again.object("mallet").asset == mallet.asset
+
+
+def test_the_table_has_the_scenes_size(teaser_path, tmp_path):
+    data = _base(teaser_path)
+    data["table"] = {"size_m": [2.0, 1.2]}
+    station = build_station(Scene.from_yaml(_write(tmp_path, data)), StationConfig(cameras=False))
+    plant, inspector = station.plant, station.scene_graph.model_inspector()
+    table = plant.GetBodyByName("table_top")
+    [geometry] = plant.GetCollisionGeometriesForBody(table)
+    box = inspector.GetShape(geometry)
+    assert (box.width(), box.depth()) == pytest.approx((2.0, 1.2))
+    data["table"] = {"size_m": [2.0, 0.0]}
+    with pytest.raises(SceneError, match=r"bad\.yaml: table\.size_m: expected two lengths"):
+        Scene.from_yaml(_write(tmp_path, data))
+
+
+@pytest.mark.parametrize("pose, words", [
+    ({"translation": [0.45, -0.20, 0.02], "rpy_deg": [0, 0, 90]},
+     r"objects\[1\] 'mug': floats 20\.0 mm above the table top \(its lowest point at z = 0\.0200 m"),
+    ({"translation": [0.45, -0.20, 0.0248], "rpy_deg": [40, 0, 90]},
+     r"objects\[1\] 'mug': tilted off its support: .* falls over when released"),
+    ({"translation": [0.45, -0.20, -0.01], "rpy_deg": [0, 0, 90]}, r"'(table|mug)' and '(table|mug)' interpenetrate "
+                                                                  r"by 10\.0 mm"),
+])
+def test_an_object_not_at_rest_is_refused_naming_it_and_how_far_off(teaser_path, tmp_path, pose, words):
+    data = _base(teaser_path)
+    data["objects"][1]["X_WO"] = pose
+    path = _write(tmp_path, data)
+    with pytest.raises(SceneError, match=words) as err:
+        build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+    assert "\n" not in str(err.value) and path in str(err.value)
+
+
+def test_settle_drops_the_object_and_says_where_it_came_to_rest(teaser_path, tmp_path, caplog):
+    import logging
+
+    from regrasp_tamp.sim.resting import settled_scene
+
+    data = _base(teaser_path)
+    data["objects"][1].update(X_WO={"translation": [0.45, -0.20, 0.0248], "rpy_deg": [40, 0, 90]}, settle=True)
+    scene = Scene.from_yaml(_write(tmp_path, data))
+    with caplog.at_level(logging.WARNING, logger="regrasp_tamp.sim.resting"):
+        settled = settled_scene(scene)
+    [line] = [r.getMessage() for r in caplog.records if "settled on the table" in r.getMessage()]
+    assert "objects[1] 'mug'" in line and "at rest at" in line
+    X_WO = settled.object("mug").X_WO
+    assert not settled.object("mug").settle and abs(X_WO[2, 3]) < 0.003  # upright on the table again
+    assert np.degrees(np.arccos(np.clip(X_WO[2, 2], -1, 1))) < 2.0
+    station = build_station(scene, StationConfig(cameras=False))  # the station settles it the same way
+    np.testing.assert_allclose(station.scene.object("mug").X_WO, X_WO)
+
+
+def _moved(scene: Scene, X: np.ndarray) -> Scene:
+    import dataclasses
+
+    return dataclasses.replace(scene, X_WB=X @ scene.X_WB, X_WT=X @ scene.X_WT, objects=tuple(
+        dataclasses.replace(o, X_WO=None if o.X_WO is None else X @ o.X_WO) for o in scene.objects))
+
+
+_YAW = np.radians(30.0)
+MOVE = np.array([[np.cos(_YAW), -np.sin(_YAW), 0, 0.3], [np.sin(_YAW), np.cos(_YAW), 0, -0.5], [0, 0, 1, 0.1],
+                 [0, 0, 0, 1.0]])  # 30 deg about z_W, then (0.3, -0.5, 0.1) m
+
+
+def test_the_default_cameras_and_table_spots_follow_the_robot_and_the_table(teaser_path):
+    from regrasp_tamp.planner import PlannerConfig
+
+    scene = Scene.from_yaml(teaser_path)
+    moved = _moved(scene, MOVE)
+    for camera, camera_moved in zip(scene.camera_specs(), moved.camera_specs(), strict=True):
+        np.testing.assert_allclose(camera_moved.X_WC, MOVE @ camera.X_WC, atol=1e-9)
+    spots_B = PlannerConfig().placements.table_spots_xy
+    spots = scene.table_spots_W(spots_B)
+    np.testing.assert_allclose(spots, spots_B)  # robot at the origin: B is W
+    np.testing.assert_allclose(moved.table_spots_W(spots_B), spots @ MOVE[:2, :2].T + MOVE[:2, 3], atol=1e-9)
+    small = __import__("dataclasses").replace(scene, table_size_m=(0.5, 0.5))  # x_T in [0.1, 0.6], y_T within 0.25
+    np.testing.assert_allclose(small.table_spots_W(spots_B), [(0.45, 0.22), (0.45, -0.22), (0.32, 0.0),
+                                                              (0.58, 0.05)][2:3])
+
+
+def test_the_teaser_still_plans_with_the_table_and_the_robot_moved(teaser_path):
+    from regrasp_tamp.planner import solve_regrasp
+
+    scene = _moved(Scene.from_yaml(teaser_path), MOVE)
+    plan = solve_regrasp(scene, time_limit=60.0, seed=0, knowledge="models")
+    assert plan.success, plan.reason
+    assert plan.steps[-1].kind == "pick" and plan.steps[-1].object_name == "spoon"
+    for step in plan.steps:  # the placements are on the moved table or the moved mug
+        if step.kind == "place":
+            X_TO = np.linalg.inv(scene.X_WT) @ step.X_WO
+            assert np.all(np.abs(X_TO[:2, 3]) < np.asarray(scene.table_size_m) / 2) and X_TO[2, 3] > -0.003

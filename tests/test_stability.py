@@ -85,7 +85,7 @@ def test_bad_pose_is_refused():
 
 
 def test_check_placement_cli(capsys):
-    assert main(["check-placement", "fork_00", "box_01", "--pose", "0 0 0.2 0 0 0", "--json"]) == 0
+    assert main(["check-placement", "fork_00", "box_01", "--pose", "0 0 0.2 0 0 0", "--json", "-"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["stable"] is False and out["reason"] == "floating"
 
@@ -121,7 +121,7 @@ def test_dataset_generation_resumes_and_reports_stats(tmp_path, capsys):
     assert len(again.pairs) == 3 and shard.stat().st_mtime_ns == mtime
     views = again.views(again.pair(again.pairs[0]).object_name)
     assert views.shape == (4, 1024, 3)
-    assert main(["datagen", "--stats", str(out), "--json"]) == 0
+    assert main(["datagen", "--stats", str(out), "--json", "-"]) == 0
     stats = json.loads(capsys.readouterr().out)
     assert set(stats["pairs"]) == set(again.pairs)
     assert stats["total"]["stable"] == sum(PlacementDataset(out).pair(k).stable.sum() for k in again.pairs)

@@ -50,7 +50,7 @@ def _search(scene_path, sampler=None, config=None):
 
     from regrasp_tamp.placement import HeuristicSampler
     from regrasp_tamp.planner import PlannerConfig
-    from regrasp_tamp.planner.models import library_models
+    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.planner.search import RegraspSearch
     from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.scene import Scene

@@ -1,5 +1,6 @@
-"""Object and support library: procedural shapes, convex parts, SDF models."""
+"""Object and support library: procedural shapes, convex parts, SDF models; a user's own objects."""
 
 from regrasp_tamp.assets.library import Asset, UnknownAssetError, asset_library, asset_sdf, get_asset
+from regrasp_tamp.assets.user import scene_asset
 
-__all__ = ["Asset", "UnknownAssetError", "asset_library", "asset_sdf", "get_asset"]
+__all__ = ["Asset", "UnknownAssetError", "asset_library", "asset_sdf", "get_asset", "scene_asset"]

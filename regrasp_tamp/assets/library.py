@@ -16,7 +16,10 @@ import numpy as np
 import trimesh
 
 from regrasp_tamp.assets.shapes import OBJECT_SHAPES, SUPPORT_SHAPES, Part
+from regrasp_tamp.errors import InputError
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import CACHE_PACKAGE, cache_dir
+from regrasp_tamp.scene import Scene
 
 LIBRARY_SEED = 2021
 LIBRARY_VERSION = "assets-v1"
@@ -32,7 +35,7 @@ _COLOURS = {
 }
 
 
-class UnknownAssetError(KeyError):
+class UnknownAssetError(InputError, KeyError):
     """An asset name that the library does not hold."""
 
     def __str__(self) -> str:
@@ -52,15 +55,26 @@ class Asset:
     p_OScm: np.ndarray = field(repr=False)  # centre of mass in O
     I_SScm_O: np.ndarray = field(repr=False)  # rotational inertia about the centre of mass, O axes
     extents_m: tuple[float, float, float]
+    visual: trimesh.Trimesh | None = field(default=None, repr=False)  # a user object's own mesh, in O
+    rgb: tuple[float, float, float] | None = None  # a user object's colour (the library's is by category)
+    folder: str | None = None  # a user object's cache folder (see `cache_folder`)
 
     @functools.cached_property
     def mesh(self) -> trimesh.Trimesh:
-        """All parts concatenated (a visual mesh; parts may overlap)."""
+        """The visual mesh in O: a user object's own mesh, or all parts concatenated (parts may overlap)."""
+        if self.visual is not None:
+            return self.visual
         return trimesh.util.concatenate([p.mesh for p in self.parts])
 
     @property
     def colour(self) -> tuple[float, float, float]:
-        return _COLOURS[self.category]
+        return self.rgb if self.rgb is not None else _COLOURS[self.category]
+
+    @property
+    def cache_folder(self) -> str:
+        """Its folder in the disk cache (`paths.cache_dir()`): SDF model and derived shapes; unique to
+        its shape (a user object's is keyed by the hash of its file and settings, `assets.user`)."""
+        return self.folder if self.folder is not None else f"{LIBRARY_VERSION}/{self.name}"
 
     def summary(self) -> dict:
         return {
@@ -136,12 +150,40 @@ def asset_library() -> dict[str, Asset]:
     return {name: _asset(name) for name in _catalogue()}
 
 
+_REGISTERED: dict[str, Asset] = {}  # user objects' assets made in this process, by name
+
+
+def register_asset(asset: Asset) -> Asset:
+    """Make `get_asset(asset.name)` return `asset` in this process (user objects; see `assets.user`)."""
+    if asset.name in _catalogue():
+        raise ValueError(f"'{asset.name}' is the name of a library asset")
+    _REGISTERED[asset.name] = asset
+    return asset
+
+
 def get_asset(name: str) -> Asset:
-    """One asset by name, generated on first use (the whole library takes seconds)."""
+    """One asset by name, generated on first use (the whole library takes seconds); or a user object's
+    asset by its name (made in this process, or, in another one such as the physics worker, read back
+    from the disk cache that made it: `assets.user.cached_user_asset`)."""
+    if name in _REGISTERED:
+        return _REGISTERED[name]
     if name not in _catalogue():
+        from regrasp_tamp.assets.user import cached_user_asset
+
+        asset = cached_user_asset(name)
+        if asset is not None:
+            return register_asset(asset)
         raise UnknownAssetError(f"unknown asset '{name}' (the library has e.g. {', '.join(list(_catalogue())[:3])}, "
-                                "...; `regrasp assets --json` lists them all)")
+                                "...; `regrasp assets` lists them all)")
     return _asset(name)
+
+
+def library_models(scene: Scene) -> dict[str, Asset]:
+    """The scene's objects' true models, by object name (`knowledge="models"`): the library asset each
+    names, or a user's own object's asset (`assets.user.scene_asset`)."""
+    from regrasp_tamp.assets.user import scene_asset
+
+    return {o.name: scene_asset(o) for o in scene.objects}
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -164,13 +206,14 @@ def _collision_xml(i: int) -> str:
       </collision>"""
 
 
-def asset_sdf(asset: Asset) -> Path:
-    """Write (once) the asset's OBJ meshes and SDFormat model into the cache; return the SDF path.
+def asset_sdf(asset: ObjectModel) -> Path:
+    """Write (once) the model's OBJ meshes and SDFormat model into its cache folder; return the SDF path.
 
-    One body named after the asset; the visual is the concatenated mesh, the collision geometry
-    is one declared-convex mesh per part.
+    `asset`: a library `Asset` or any other `ObjectModel` (an estimate). One body named after the
+    model; the visual is the concatenated mesh, the collision geometry is one declared-convex mesh
+    per part.
     """
-    out = cache_dir() / LIBRARY_VERSION / asset.name
+    out = cache_dir() / asset.cache_folder
     sdf_path = out / "model.sdf"
     if sdf_path.exists():
         return sdf_path
@@ -203,7 +246,7 @@ def asset_sdf(asset: Asset) -> Path:
     return sdf_path
 
 
-def asset_package_uri(asset: Asset) -> str:
-    """`package://` URI of the asset's SDF (the cache is registered as a package by the station)."""
+def asset_package_uri(asset: ObjectModel) -> str:
+    """`package://` URI of the model's SDF (the cache is registered as a package by the station)."""
     asset_sdf(asset)
-    return f"package://{CACHE_PACKAGE}/{LIBRARY_VERSION}/{asset.name}/model.sdf"
+    return f"package://{CACHE_PACKAGE}/{asset.cache_folder}/model.sdf"

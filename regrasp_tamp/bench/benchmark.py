@@ -22,6 +22,7 @@ from regrasp_tamp.planner.streams import STAGES
 from regrasp_tamp.scene import Scene
 
 if TYPE_CHECKING:
+    from regrasp_tamp.distributed import RayConfig
     from regrasp_tamp.planner import PlannerConfig
 
 BENCH_SCENES_DIR = REPO_ROOT / "benchmarks" / "scenes"
@@ -117,49 +118,91 @@ def machine_description() -> dict:
             "python": platform.python_version(), "packages": versions}
 
 
+def plan_row(scene: Scene, method: str, sampler, time_limit: float, seed: int, execute: bool, closed_loop: bool,
+             planner: PlannerConfig, knowledge: str = "perceived", **solve_kwargs) -> dict:
+    """The row of one (scene, method): plan (`solve_kwargs` go to `solve_regrasp` as they are),
+    and with `execute` run the plan in simulation (open loop, and with `closed_loop` closed loop)."""
+    from regrasp_tamp.planner import solve_regrasp
+
+    start = time.perf_counter()
+    plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed,
+                         config=planner, knowledge=knowledge, **solve_kwargs)
+    row = {"scene": scene.name, "method": method, "success": plan.success, "steps": plan.num_steps,
+           "placements": plan.num_placements, "time_s": round(time.perf_counter() - start, 3),
+           "stage_times_s": {k: round(v, 3) for k, v in plan.timings_s.items()}, "graph": plan.graph,
+           "reason": plan.reason}
+    if execute and plan.success:
+        from regrasp_tamp.execution.open_loop import execute as run_plan
+
+        execution = run_plan(plan, scene, seed=seed)
+        row["executed_success"] = execution.success
+        row["execution_reason"] = execution.reason
+        if closed_loop:
+            from regrasp_tamp.execution.closed_loop import execute_closed_loop
+
+            looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=time_limit, seed=seed,
+                                         planner=planner, knowledge=knowledge)
+            row["executed_closed_loop_success"] = looped.success
+            row["closed_loop_replans"] = looped.replans
+            row["closed_loop_reaims"] = looped.reaims
+            row["closed_loop_reason"] = looped.reason
+    elif execute:
+        row["executed_success"] = False
+        if closed_loop:
+            row["executed_closed_loop_success"] = False
+    return row
+
+
+def _scene_rows(scene: Scene, methods: tuple[str, ...], models_dir: str | None, threads: int | None,
+                options: dict) -> list[dict]:
+    """One scene's rows, one per method: a Ray task, its samplers made once per worker process."""
+    from regrasp_tamp.distributed import per_process
+
+    samplers = per_process(_samplers, methods, models_dir, threads)
+    return [plan_row(scene, method, samplers[method], **options) for method in methods]
+
+
+def _samplers(methods: tuple[str, ...], models_dir: str | None, threads: int | None) -> dict:
+    from regrasp_tamp.placement import make_sampler
+
+    return {m: make_sampler(m, models_dir, threads) for m in methods}
+
+
 def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned", "random"),
                           time_limit: float = 60.0, seed: int = 0, execute: bool = False,
                           closed_loop: bool = False, planner: PlannerConfig | None = None,
-                          models_dir: str | None = None, threads: int | None = None) -> dict:
+                          models_dir: str | None = None, threads: int | None = None,
+                          ray: RayConfig | None = None, knowledge: str = "perceived",
+                          scene_seed: int = BENCH_SEED) -> dict:
     """One row per (scene, method) and a summary per method (`models_dir`: the learned sampler's
-    weights, default models/; `threads`: its torch threads, default `PLANNER_THREADS`)."""
-    from regrasp_tamp.placement import make_sampler
-    from regrasp_tamp.planner import PlannerConfig, solve_regrasp
+    weights, default models/; `threads`: its torch threads, default `PLANNER_THREADS`). With `ray`
+    every scene is a Ray task on one CPU (docs/scale.md); the rows come in scene order either way.
+    `knowledge`: where the planner's object models come from (`solve_regrasp`), recorded at the top.
+    `scene_seed`: another seed draws a fresh set of scenes (`scene_gen`, written to
+    out/bench_scenes_seed<seed>/), to check a change on scenes it was not developed on."""
+    from regrasp_tamp.planner import PlannerConfig
 
     planner = planner or PlannerConfig()
-    scenes = benchmark_scenes(num_scenes)
-    samplers = {m: make_sampler(m, models_dir, threads) for m in methods}
+    directory = BENCH_SCENES_DIR if scene_seed == BENCH_SEED else REPO_ROOT / "out" / f"bench_scenes_seed{scene_seed}"
+    scenes = benchmark_scenes(num_scenes, directory, scene_seed)
+    samplers = _samplers(tuple(methods), models_dir, threads)
+    options = {"time_limit": time_limit, "seed": seed, "execute": execute, "closed_loop": closed_loop,
+               "planner": planner, "knowledge": knowledge}  # `plan_row`'s per-scene keyword arguments
     reference_before = machine_reference_s()
     rows = []
-    for scene in tqdm(scenes, desc="regrasp benchmark", unit="scene"):
-        for method, sampler in samplers.items():
-            start = time.perf_counter()
-            plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed,
-                                 config=planner)
-            row = {"scene": scene.name, "method": method, "success": plan.success, "steps": plan.num_steps,
-                   "placements": plan.num_placements, "time_s": round(time.perf_counter() - start, 3),
-                   "stage_times_s": {k: round(v, 3) for k, v in plan.timings_s.items()}, "graph": plan.graph,
-                   "reason": plan.reason}
-            if execute and plan.success:
-                from regrasp_tamp.execution.open_loop import execute as run_plan
+    if ray is None:
+        for scene in tqdm(scenes, desc="regrasp benchmark", unit="scene"):
+            for method, sampler in samplers.items():
+                rows.append(plan_row(scene, method, sampler, **options))
+    else:
+        from regrasp_tamp.distributed import JobsFailed, run_jobs
 
-                execution = run_plan(plan, scene, seed=seed)
-                row["executed_success"] = execution.success
-                row["execution_reason"] = execution.reason
-                if closed_loop:
-                    from regrasp_tamp.execution.closed_loop import execute_closed_loop
-
-                    looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=time_limit, seed=seed,
-                                                 planner=planner)
-                    row["executed_closed_loop_success"] = looped.success
-                    row["closed_loop_replans"] = looped.replans
-                    row["closed_loop_reaims"] = looped.reaims
-                    row["closed_loop_reason"] = looped.reason
-            elif execute:
-                row["executed_success"] = False
-                if closed_loop:
-                    row["executed_closed_loop_success"] = False
-            rows.append(row)
+        by_scene: dict[str, list[dict]] = {}
+        jobs = [(scene.name, (scene, tuple(methods), models_dir, threads, options)) for scene in scenes]
+        report = run_jobs(_scene_rows, jobs, by_scene.__setitem__, workers=os.cpu_count() or 1, ray=ray)
+        if report.failures:
+            raise JobsFailed("scenes", report.failures)
+        rows = [row for scene in scenes for row in by_scene[scene.name]]
     machine = {"before": reference_before, "after": machine_reference_s()}
     summary = {}
     for method in methods:
@@ -177,6 +220,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
         for key in ("executed_success", "executed_closed_loop_success"):
             if mine and key in mine[0]:
                 summary[method][f"{key}_rate"] = round(float(np.mean([r.get(key, False) for r in mine])), 4)
-    return {"scenes": len(scenes), "time_limit_s": time_limit, "seed": seed, "planner": dataclasses.asdict(planner),
+    return {"scenes": len(scenes), "scene_seed": scene_seed, "knowledge": knowledge, "time_limit_s": time_limit,
+            "seed": seed, "planner": dataclasses.asdict(planner),
             "models": str(models_dir or "models"), "sampler_threads": getattr(samplers.get("learned"), "threads", None),
             "machine": machine_description(), "machine_reference_s": machine, "summary": summary, "rows": rows}

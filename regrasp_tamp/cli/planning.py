@@ -5,7 +5,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from regrasp_tamp.cli.common import check_output, planner_config, print_json
+from regrasp_tamp.cli.common import (
+    SearchProgress,
+    check_output,
+    json_to_stdout,
+    planner_config,
+    print_json,
+    write_output,
+)
+from regrasp_tamp.errors import InputError
 
 
 def scene_summary(station) -> dict:
@@ -35,10 +43,14 @@ def cmd_scene(args) -> int:
     from regrasp_tamp.scene import Scene
     from regrasp_tamp.sim.perception import observe_objects
     from regrasp_tamp.sim.station import build_station
-    from regrasp_tamp.sim.visualization import export_html, show_point_clouds, start_meshcat
+    from regrasp_tamp.sim.visualization import export_html, frame_workspace, show_point_clouds, start_meshcat
 
+    check_output(args.json, "--json")
+    check_output(args.html, "--html")
     scene = Scene.from_yaml(args.scene)
     meshcat = start_meshcat(args.port) if args.html or args.port else None
+    if meshcat is not None:
+        frame_workspace(meshcat, scene)
     station = build_station(scene, meshcat=meshcat)
     summary = scene_summary(station)
     if args.html or args.clouds:
@@ -52,8 +64,8 @@ def cmd_scene(args) -> int:
         path = export_html(meshcat, args.html)
         print(f"wrote {path}", file=sys.stderr)
     if args.json:
-        print_json(summary)
-    else:
+        print_json(summary, args.json)
+    if not json_to_stdout(args):
         print(f"scene {summary['scene']}: {len(summary['objects'])} objects, target {summary['target']}")
         for name, o in summary["objects"].items():
             where = "in the gripper" if o["in_gripper"] else f"at {o['translation']}"
@@ -72,11 +84,18 @@ def cmd_demo(args) -> int:
     from regrasp_tamp.sim.perception import observe_objects
     from regrasp_tamp.sim.playback import record_plan
     from regrasp_tamp.sim.station import build_station
-    from regrasp_tamp.sim.visualization import export_html, show_candidate_placements, show_point_clouds, start_meshcat
+    from regrasp_tamp.sim.visualization import (
+        export_html,
+        frame_workspace,
+        show_candidate_placements,
+        show_point_clouds,
+        start_meshcat,
+    )
 
     scene = Scene.from_yaml(args.scene)
     print(f"[1/5] scene '{scene.name}' ({args.scene}): target {scene.target_object}")
     meshcat = start_meshcat(args.port)
+    frame_workspace(meshcat, scene)
     station = build_station(scene, meshcat=meshcat)
     context = station.diagram.CreateDefaultContext()
     clouds = observe_objects(station, context)
@@ -96,9 +115,10 @@ def cmd_demo(args) -> int:
                   "(MeshCat: candidates/, red 0 to green 1)")
     samplers = [args.sampler] + (["heuristic"] if args.sampler != "heuristic" else [])
     for name in samplers:
-        print(f"[3/5] planning with the {name} placement sampler (time limit {args.time_limit:.0f} s)")
+        print(f"[3/5] planning with the {name} placement sampler, object models {args.knowledge} "
+              f"(time limit {args.time_limit:.0f} s)")
         plan = solve_regrasp(scene, sampler=sampler if name == args.sampler else make_sampler(name),
-                             time_limit=args.time_limit, seed=args.seed, clouds_W=clouds)
+                             time_limit=args.time_limit, seed=args.seed, clouds_W=clouds, knowledge=args.knowledge)
         for line in plan.summary_lines():
             print("      " + line)
         if plan.success:
@@ -119,7 +139,8 @@ def cmd_demo(args) -> int:
 
         print("[4/5] executing the plan in Drake's physics simulation, closed loop (the next pick or place re-aimed, "
               "or a re-plan, after a step that drifts)")
-        looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed)
+        looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed,
+                                     knowledge=args.knowledge)
         for line in looped.summary_lines():
             print("      " + line)
     else:
@@ -140,25 +161,28 @@ def cmd_solve(args) -> int:
     config = planner_config(args, f"search.algorithm={args.search}",
                             f"certification.drake_check_plans={str(args.drake_check).lower()}")
     sampler = make_sampler(args.sampler, threads=args.threads)
-    plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config)
+    # Progress on a terminal only, and not with the JSON on standard output or -q.
+    with SearchProgress(enabled=None if not json_to_stdout(args) and args.verbose >= args.quiet else False) as shown:
+        plan = solve_regrasp(scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed, config=config,
+                             knowledge=args.knowledge, progress=shown)
     for line in plan.summary_lines():
         print(line)
     if args.json:
-        plan.to_json(args.json)
-        print(f"wrote {args.json}", file=sys.stderr)
+        write_output(plan.to_json(), args.json)
     if not plan.success:
         return 1
     meshcat = None
     if args.html:
-        from regrasp_tamp.sim.visualization import start_meshcat
+        from regrasp_tamp.sim.visualization import frame_workspace, start_meshcat
 
         meshcat = start_meshcat(args.port)
+        frame_workspace(meshcat, scene)
     executed = True
     if args.closed_loop:
         from regrasp_tamp.execution.closed_loop import execute_closed_loop
 
         looped = execute_closed_loop(plan, scene, sampler=sampler, time_limit=args.time_limit, seed=args.seed,
-                                     planner=config)
+                                     planner=config, knowledge=args.knowledge)
         for line in looped.summary_lines():
             print(line)
         executed = looped.success
@@ -183,17 +207,22 @@ def cmd_solve(args) -> int:
 
 def cmd_bench(args) -> int:
     from regrasp_tamp.bench.benchmark import run_regrasp_benchmark
+    from regrasp_tamp.distributed import RayConfig
     from regrasp_tamp.placement import SAMPLERS
 
     methods = tuple(m.strip() for m in args.methods.split(","))
     unknown = [m for m in methods if m not in SAMPLERS]
     if unknown:
-        raise ValueError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
+        raise InputError(f"--methods: unknown sampler(s) {unknown}; choose from {list(SAMPLERS)}")
     check_output(args.json, "--json")
+    ray = RayConfig.from_option(args.ray)
+    if ray is not None:
+        ray.check_reachable()  # before any work
     planner = planner_config(args, f"certification.drake_check_plans={str(args.drake_check).lower()}")
     result = run_regrasp_benchmark(args.scenes, methods, args.time_limit, args.seed, args.execute or args.closed_loop,
                                    closed_loop=args.closed_loop, planner=planner, models_dir=args.models,
-                                   threads=args.threads)
+                                   threads=args.threads, ray=ray, knowledge=args.knowledge,
+                                   scene_seed=args.scene_seed)
     if args.json:
         print_json(result, args.json)
     for method, s in result["summary"].items():
@@ -218,27 +247,37 @@ def cmd_grasps(args) -> int:
     from regrasp_tamp.manip.collision import CollisionWorld
     from regrasp_tamp.manip.grasp_synthesis import GraspSynthesisConfig, synthesize_grasps
     from regrasp_tamp.manip.operations import OperationChecker
-    from regrasp_tamp.scene import Scene, default_cameras
+    from regrasp_tamp.scene import Scene
     from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects
     from regrasp_tamp.sim.station import build_station
-    from regrasp_tamp.sim.visualization import export_html, show_gripper, show_point_cloud, start_meshcat
+    from regrasp_tamp.sim.visualization import (
+        export_html,
+        frame_workspace,
+        show_gripper,
+        show_point_cloud,
+        start_meshcat,
+    )
 
+    check_output(args.json, "--json")
+    check_output(args.html, "--html")
     scene = Scene.from_yaml(args.scene)
     names = [o.name for o in scene.objects]
     if args.object not in names:
-        raise ValueError(f"no object '{args.object}' in scene '{scene.name}' (objects: {', '.join(names)})")
+        raise InputError(f"no object '{args.object}' in scene '{scene.name}' (objects: {', '.join(names)})")
     if scene.held_object is not None:
-        raise ValueError(f"the gripper holds '{scene.held_object.name}': grasps are listed for an empty hand")
+        raise InputError(f"the gripper holds '{scene.held_object.name}': grasps are listed for an empty hand")
     obj = scene.object(args.object)
     # Grasping wants denser clouds than placement: the cameras render at `camera_scale` x resolution.
     cameras = tuple(dataclasses.replace(c, width=c.width * args.camera_scale, height=c.height * args.camera_scale)
-                    for c in (scene.cameras or default_cameras()))
+                    for c in scene.camera_specs())
     meshcat = start_meshcat(None) if args.html else None
+    if meshcat is not None:
+        frame_workspace(meshcat, scene)
     station = build_station(dataclasses.replace(scene, cameras=cameras), meshcat=meshcat)
     context = station.diagram.CreateDefaultContext()
     cloud = observe_objects(station, context, PerceptionConfig(num_points=args.points))[args.object]
     if len(cloud) < 20:
-        raise ValueError(f"the cameras see only {len(cloud)} points of '{args.object}'")
+        raise InputError(f"the cameras see only {len(cloud)} points of '{args.object}'")
     synthesis = synthesize_grasps(cloud, obj.X_WO, viewpoints_W=[c.X_WC[:3, 3] for c in cameras],
                                   config=GraspSynthesisConfig(friction_coefficient=args.friction))
     checker = OperationChecker(CollisionWorld(scene))
@@ -268,8 +307,8 @@ def cmd_grasps(args) -> int:
         station.diagram.ForcedPublish(context)
         print(f"wrote {export_html(meshcat, args.html)}", file=sys.stderr)
     if args.json:
-        print_json(summary)
-    else:
+        print_json(summary, args.json)
+    if not json_to_stdout(args):
         print(f"{args.object} ({obj.asset}): {len(cloud)} cloud points, {len(synthesis.candidates)} candidates in "
               f"{synthesis.time_s:.2f} s, {len(grasps)} valid of {search.num_checked} checked {search.failures}")
         for i, g in enumerate(grasps):

@@ -17,27 +17,40 @@ object's grasp after a pick, the arm's joint angles) becomes a new scene. Then, 
 2. If that fails and the drift is beyond the target grasp's own tolerance (5 mm / 5 deg, or a
    support was pushed): *re-plan* from the state (the planner perceives it through the scene's
    cameras), with the same target and target grasp; at most `max_replans` times.
-3. Otherwise the plan's remaining steps run as they are.
+3. Otherwise, or when the re-plan finds nothing, the plan's remaining steps run as they are.
 
-The run succeeds when the last segment ends with the target grasp. The poses come from the
-simulator: a perfect pose tracker is assumed.
+The run succeeds when the last segment ends with the target grasp.
+
+Where the state comes from: with `knowledge="models"` from the simulator (a perfect pose tracker
+is assumed). With `knowledge="perceived"` (the default) the run stops after every step and looks
+again (`reperception.look_again`): the cameras' new view, each object's pose tracked by ICP from its
+last view, the held object's grasp from its tracked pose and the hand; drift is judged on that, and
+re-aims are made on shapes estimated from the new view (`world.perceive_scene`), re-plans from it.
+The simulator's state is then only the world the next segment's physics runs in.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import logging
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from regrasp_tamp.execution.open_loop import Execution, ExecutionConfig, StepRecord, execute, still_configuration
+from regrasp_tamp.execution.reperception import Look, first_look, look_again, seen_drift
 from regrasp_tamp.manip.collision import CollisionWorld
 from regrasp_tamp.manip.operations import OperationChecker
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.plan import Plan, Step
 from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 from regrasp_tamp.planner.motion_steps import MotionSteps
 from regrasp_tamp.planner.streams import StageTimer
-from regrasp_tamp.scene import Scene, SceneError, SceneObject
+from regrasp_tamp.scene import Scene, SceneError
+from regrasp_tamp.world import perceive_scene
+
+log = logging.getLogger(__name__)
 
 REAIM_TOL = (0.002, 2.0)  # m, deg: a placement this far off plan gets its next pick re-aimed
 REGRIP_TOL = (0.005, 5.0)  # m, deg: an object held this far off its planned grasp gets its next place re-aimed
@@ -77,20 +90,22 @@ def scene_at_state(scene: Scene, run: Execution, index: int) -> Scene:
     in the hand with the grasp it is really held with) and the robot starting at the arm
     configuration it ended in."""
     held = run.steps[-1].object_name if run.final_held is not None else None
-    objects = tuple(SceneObject(o.name, o.asset, grasp=run.final_held) if o.name == held
-                    else SceneObject(o.name, o.asset, X_WO=run.final_X_WO[o.name]) for o in scene.objects)
+    objects = tuple(dataclasses.replace(o, X_WO=None, grasp=run.final_held, settle=False) if o.name == held
+                    else dataclasses.replace(o, X_WO=run.final_X_WO[o.name], grasp=None, settle=False)
+                    for o in scene.objects)  # the same objects (library or own), where they really are
     return dataclasses.replace(scene, objects=objects, q0=tuple(float(q) for q in run.final_q),
                                source=f"{scene.source} (state after segment {index})")
 
 
-def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0) -> tuple[Step, ...] | None:
+def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0,
+            models: Mapping[str, ObjectModel] | None = None) -> tuple[Step, ...] | None:
     """`steps` (the rest of a plan, a pick first) with that pick re-aimed at its object's pose in
     `scene` (the real state): the same grasp X_OG, a new grasping operation and transit from
     `scene.q0`, and, if steps follow, a carrying motion from the new lift to the planned one.
     None if the grasp is not valid there, would swap the fingers (the later steps hold the object
     as planned), or a motion fails."""
     pick, later = steps[0], steps[1:]
-    world = CollisionWorld(scene)
+    world = CollisionWorld(scene, models)
     checker = OperationChecker(world)
     poses = {o.name: o.X_WO for o in scene.objects}
     world.set_arrangement(poses)
@@ -104,14 +119,15 @@ def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 
     return None if step is None else (step, *later)
 
 
-def reaimed_place(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0) -> tuple[Step, ...] | None:
+def reaimed_place(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0,
+                  models: Mapping[str, ObjectModel] | None = None) -> tuple[Step, ...] | None:
     """`steps` (the rest of a plan, a place first) with that place re-aimed for the grasp its
     object is really held with in `scene`: the same placement X_WO (so the later steps find the
     object where they assume), a new placement operation and transfer from `scene.q0`. None if
     the placement is not valid with that grasp or the transfer fails."""
     place, later = steps[0], steps[1:]
     held = scene.held_object
-    world = CollisionWorld(scene)
+    world = CollisionWorld(scene, models)
     checker = OperationChecker(world)
     poses = {o.name: o.X_WO for o in scene.objects if not o.in_gripper}
     world.set_arrangement(poses)
@@ -137,23 +153,29 @@ def _beyond(record: StepRecord, config: ExecutionConfig) -> bool:
 
 def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: int = 2, reaim: bool = True,
                         time_limit: float = 30.0, seed: int = 0, planner: PlannerConfig | None = None,
-                        config: ExecutionConfig | None = None) -> ClosedLoopExecution:
+                        config: ExecutionConfig | None = None, knowledge: str = "perceived") -> ClosedLoopExecution:
     """Run `plan`, re-aiming picks after placements that drift more than `REAIM_TOL` and re-planning
     (with `sampler`, `time_limit` per re-plan) when that fails after a larger drift. Without
     `reaim`, the run stops only for the larger drifts and re-plans; with `max_replans=0` too, it is
-    the open-loop run."""
+    the open-loop run. `knowledge`: the re-plans' (`solve_regrasp`); with "perceived" the run stops
+    after every step and looks again (`reperception`): drift, re-aims and re-plans are judged and
+    made from what the cameras see, not from the simulator's state."""
     config = config or ExecutionConfig()
+    planner = planner or PlannerConfig()
+    perceiving = knowledge == "perceived"
     stop_m, stop_deg = REAIM_TOL if reaim else (config.grasp_tol_m, config.grasp_tol_deg)
     watchful = dataclasses.replace(config, placement_tol_m=min(config.placement_tol_m, stop_m),
                                    placement_tol_deg=min(config.placement_tol_deg, stop_deg),
                                    grasp_drift_tol_m=min(config.grasp_drift_tol_m, REGRIP_TOL[0]),
                                    grasp_drift_tol_deg=min(config.grasp_drift_tol_deg, REGRIP_TOL[1]),
                                    place_dwell_s=max(config.place_dwell_s, PLACE_DWELL_S))
+    look = first_look(scene) if perceiving else None
     segments: list[tuple[Plan, Execution]] = []
     origins, origin = [], "planned"
     while True:
         last = len(segments) + 1 == MAX_SEGMENTS or (not reaim and origins.count("re-planned") >= max_replans)
-        run = execute(plan, scene, seed=seed, config=dataclasses.replace(watchful, stop_on_drift=not last))
+        run = execute(plan, scene, seed=seed, config=dataclasses.replace(
+            watchful, stop_on_drift=not last, stop_after_each_step=perceiving and not last))
         segments.append((plan, run))
         origins.append(origin)
 
@@ -162,25 +184,53 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
 
         if not run.drifted:
             return outcome(run.success, run.reason)
-        rest = plan.steps[len(run.steps):]
+        done, rest = plan.steps[:len(run.steps)], plan.steps[len(run.steps):]
+        why = run.reason or f"step {done[-1].describe()}"
         try:
-            scene = scene_at_state(scene, run, len(segments))
-            steps = None if not reaim else (reaimed if rest[0].kind == "pick" else reaimed_place)(rest, scene)
-        except (SceneError, ValueError) as err:
-            return outcome(False, f"after '{run.reason}', the state could not be re-planned from: {err}")
+            scene = scene_at_state(scene, run, len(segments))  # the world, for the next segment's physics
+            if perceiving:
+                previous = look
+                look = look_again(scene, previous, done, None if run.final_held is None else run.final_held.width)
+                off_m, off_deg, pushed_m, pushed_deg = seen_drift(look, previous, done)
+                tol = REGRIP_TOL if done[-1].kind == "pick" else REAIM_TOL
+                pushed = pushed_m > config.disturbance_tol_m or pushed_deg > config.disturbance_tol_deg
+                if off_m <= tol[0] and off_deg <= tol[1] and not pushed:
+                    plan, origin = dataclasses.replace(plan, steps=rest), "continued"
+                    continue
+                beyond = pushed or off_m > config.grasp_tol_m or off_deg > config.grasp_tol_deg
+                steps = _reaimed_as_seen(rest, look, planner) if reaim else None
+            else:
+                beyond = _beyond(run.steps[-1], config)
+                steps = None if not reaim else (reaimed if rest[0].kind == "pick" else reaimed_place)(rest, scene)
+        except (SceneError, ValueError) as err:  # PerceptionError is a ValueError
+            return outcome(False, f"after '{why}', the state could not be re-planned from: {err}")
         if steps is not None:
             plan, origin = dataclasses.replace(plan, steps=steps), "re-aimed"
             continue
-        if origins.count("re-planned") >= max_replans or not _beyond(run.steps[-1], config):
+        if origins.count("re-planned") >= max_replans or not beyond:
             plan, origin = dataclasses.replace(plan, steps=rest), "continued"
             continue
         try:
-            plan = solve_regrasp(scene, sampler=sampler, time_limit=time_limit, seed=seed, config=planner)
+            replanned = solve_regrasp(look.scene if perceiving else scene, sampler=sampler, time_limit=time_limit,
+                                      seed=seed, config=planner, knowledge=knowledge,
+                                      clouds_W=look.clouds_W if perceiving else None,
+                                      X_WO=look.X_WO if perceiving else None)
         except (SceneError, ValueError) as err:
-            return outcome(False, f"after '{run.reason}', the state could not be re-planned from: {err}")
-        if not plan.success:
-            return outcome(False, f"after '{run.reason}', re-planning failed: {plan.reason}")
-        origin = "re-planned"
+            return outcome(False, f"after '{why}', the state could not be re-planned from: {err}")
+        if replanned.success:
+            plan, origin = replanned, "re-planned"
+        else:  # the plan's own steps may still get there (the final grasp's tolerance decides)
+            log.info("after '%s', re-planning failed (%s): the plan goes on as it is", why, replanned.reason)
+            plan, origin = dataclasses.replace(plan, steps=rest), "continued"
+
+
+def _reaimed_as_seen(rest: tuple[Step, ...], look: Look, planner: PlannerConfig) -> tuple[Step, ...] | None:
+    """`reaimed` / `reaimed_place` of `rest` on the objects as the cameras see them: shapes estimated
+    from the new view, poses tracked (`look`); the steps go through the estimated frames and back."""
+    view = perceive_scene(look.scene, look.clouds_W, look.X_WO, planner.world.estimate_config())
+    reaim = reaimed if rest[0].kind == "pick" else reaimed_place
+    steps = reaim(tuple(view.in_estimated_frames(rest)), view.scene, models=view.models)
+    return None if steps is None else tuple(view.in_scene_frames(steps))
 
 
 __all__ = ["REAIM_TOL", "REGRIP_TOL", "ClosedLoopExecution", "execute_closed_loop", "reaimed", "reaimed_place",

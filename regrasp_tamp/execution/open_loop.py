@@ -40,6 +40,7 @@ from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp, grasp_f
 from regrasp_tamp.paths import CACHE_PACKAGE, cache_dir
 from regrasp_tamp.plan import Plan, Step
 from regrasp_tamp.scene import Grasp, Scene
+from regrasp_tamp.sim.resting import settled_scene
 from regrasp_tamp.sim.robot import ur5_model
 from regrasp_tamp.sim.station import GRIPPER_JOINTS, Station, StationConfig, build_station
 from regrasp_tamp.sim.visualization import record_step_labels
@@ -77,6 +78,7 @@ class ExecutionConfig:
     pose_noise_m: float = 0.0  # with a seed: uniform xy noise on the resting objects' start poses
     stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
     stop_on_drift: bool = False  # stop after a step that went off plan (for re-planning, see closed_loop)
+    stop_after_each_step: bool = False  # stop after every step but the last (to look again, see closed_loop)
 
 
 @dataclass(frozen=True)
@@ -131,7 +133,8 @@ class Execution:
     sim_time_s: float
     wall_time_s: float
     config: ExecutionConfig = field(repr=False)
-    drifted: bool = False  # stopped (`stop_on_drift`) after a step that went off plan
+    drifted: bool = False  # stopped before the end: after a step that went off plan (`stop_on_drift`), or
+    # after any step (`stop_after_each_step`)
     final_X_WO: dict = field(default_factory=dict, repr=False)  # every object's pose when the run ended
     final_q: np.ndarray | None = field(default=None, repr=False)  # the arm's joint angles then
     final_held: Grasp | None = None  # stopped after a pick: the grasp its object is held with then
@@ -456,6 +459,7 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
 
     `seed` draws the start-pose noise when `config.pose_noise_m` > 0 (the nominal run is deterministic)."""
     config = config or ExecutionConfig()
+    scene = settled_scene(scene)  # `settle: true` objects where they come to rest, as the planner had them
     start = time.perf_counter()
 
     def result(success: bool, reason: str, steps=(), grasp=None, errors=(np.inf, np.inf), sim_time=0.0,
@@ -489,7 +493,8 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
                               records, sim_time=context.get_time())
             if not records[-1].in_hand and config.stop_on_loss:
                 return result(False, records[-1].reason, records, sim_time=context.get_time())
-            if config.stop_on_drift and not records[-1].success and i < len(plan.steps):
+            off_plan = config.stop_on_drift and not records[-1].success
+            if i < len(plan.steps) and (config.stop_after_each_step or off_plan):
                 held = grasp_from_X_OG(probe.X_OC(step.object_name), probe.opening()) if step.kind == "pick" else None
                 return result(False, records[-1].reason, records, sim_time=context.get_time(), drifted=True, held=held)
         off_plan = [r for r in records if not r.success]

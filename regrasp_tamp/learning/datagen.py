@@ -5,14 +5,17 @@ the object from random poses above the support, keep the resting poses the oracl
 stable (with their contact points), and label negatives the classifier needs: the failed drops,
 perturbations of stable poses (the hard cases), stable poses sunk into the support (penetration)
 and lifted above it (floating). Each pair's job is a pure function of (pair, seed) and writes one
-shard; the run resumes by skipping written shards.
+shard itself, atomically, wherever it runs (the local process pool, or Ray: docs/scale.md); the run
+resumes by skipping written shards and recording those its manifest lacks.
 """
 
 from __future__ import annotations
 
 import logging
+import time
 import zlib
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,7 +25,9 @@ from scipy.spatial.transform import Rotation
 from tqdm import tqdm
 
 from regrasp_tamp.assets.library import Asset, asset_library, get_asset
-from regrasp_tamp.physics.bullet import bullet_oracle
+from regrasp_tamp.distributed import JobReport, JobsFailed, RayConfig, run_jobs
+from regrasp_tamp.errors import InputError, RegraspError
+from regrasp_tamp.physics.bullet import BulletOracle
 from regrasp_tamp.physics.protocol import Dynamics
 from regrasp_tamp.placement.data import (
     FORMAT_VERSION,
@@ -143,9 +148,28 @@ def perturb_pose(obj: Asset, X: np.ndarray, rng: np.random.Generator, config: Da
 
 
 def generate_pair(object_name: str, support_name: str, seed: int, config: DatagenConfig = DatagenConfig()) -> PairData:
-    """Label poses of one pair; a pure function of (pair, seed, config)."""
+    """Label poses of one pair; a pure function of (pair, seed, config): its own PyBullet world
+    (`fresh_oracle`), so that neither the order of the pairs nor the process that runs them
+    changes a number."""
+    with fresh_oracle() as oracle:
+        return _generate_pair(oracle, object_name, support_name, seed, config)
+
+
+@contextmanager
+def fresh_oracle() -> Iterator[BulletOracle]:
+    """A PyBullet oracle of its own, disconnected on leaving. A process's shared one
+    (`bullet_oracle`) carries its history (bodies made and removed, cached settled supports) from
+    one job to the next, which moves poses by ~1e-6 m depending on the jobs run before."""
+    oracle = BulletOracle()
+    try:
+        yield oracle
+    finally:
+        oracle.pb.disconnect(physicsClientId=oracle.client)
+
+
+def _generate_pair(oracle: BulletOracle, object_name: str, support_name: str, seed: int,
+                   config: DatagenConfig) -> PairData:
     rng = np.random.default_rng([seed, zlib.crc32(pair_key(object_name, support_name).encode())])
-    oracle = bullet_oracle()  # one per worker process
     obj = get_asset(object_name)
     support = None if support_name == GROUND else get_asset(support_name)
     poses, stable, reasons, sources, contacts = [], [], [], [], []
@@ -179,34 +203,88 @@ def generate_pair(object_name: str, support_name: str, seed: int, config: Datage
                     np.concatenate(contacts).reshape(-1, 3) if contacts else np.zeros((0, 3)), offsets)
 
 
-def _job(args) -> tuple[str, dict]:
-    object_name, support_name, seed, config, shard = args
+def _job(object_name: str, support_name: str, seed: int, config: DatagenConfig, shard: Path) -> tuple[dict, str]:
+    """One pair's job, run wherever the pool or Ray puts it: label the pair, write its shard
+    atomically (temp file, rename) and return its counts and the SHA-256 of what was written."""
     data = generate_pair(object_name, support_name, seed, config)
     data.save(shard)
-    return pair_key(object_name, support_name), data.counts()
+    return data.counts(), shard_digest(shard)
 
 
 # ---- the whole split -----------------------------------------------------------------------
 
 
-def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: int | None = None, seed: int = 0,
-                     config: DatagenConfig = DatagenConfig(), progress: bool = True,
-                     stride: int = 1) -> PlacementDataset:
-    """Generate (or resume) the dataset of `split` into `out` (every `stride`-th pair, the first
-    `limit` of those); return it loaded."""
+def select_pairs(split: str, *, offset: int = 0, stride: int = 1, limit: int | None = None) -> list[tuple[str, str]]:
+    """The pairs a run makes: of the split's pairs (`dataset_pairs`) every `stride`-th from index
+    `offset`, the first `limit` of those. `offset` i and `stride` N pick the i-th of N disjoint
+    parts that together are the split (one per host, each into its own folder or a shared one)."""
     if split not in ("train", "test"):
-        raise ValueError(f"unknown split '{split}' (use train or test)")
+        raise InputError(f"unknown split '{split}' (use train or test)")
+    pairs = dataset_pairs(split)
+    if stride < 1:
+        raise InputError(f"--stride must be >= 1, not {stride}")
+    if not 0 <= offset < len(pairs):
+        raise InputError(f"--offset {offset}: the {split} split has {len(pairs)} pairs (offsets 0 to {len(pairs) - 1})")
+    if limit is not None and limit < 1:
+        raise InputError(f"--limit must be >= 1, not {limit}")
+    return pairs[offset::stride][:limit]
+
+
+MANIFEST_EVERY_S = 5.0  # at most one manifest write per this many seconds while jobs finish (and one at the end)
+
+
+def _adopt_shards(root: Path, manifest: dict, pairs: list[tuple[str, str]]) -> int:
+    """Record in `manifest` the shards of `pairs` on disk that it lacks (written by a worker of a
+    run killed before its manifest was written, or by another host into a shared folder), each
+    read whole and checked to be that pair's; return how many. A shard at its final name is
+    complete (written by rename); one that does not read is left to be made again."""
+    adopted = 0
+    for o, s in pairs:
+        key = pair_key(o, s)
+        shard = root / "shards" / f"{key}.npz"
+        if key in manifest["pairs"] or not shard.is_file():
+            continue
+        try:
+            data = PairData.load(shard)
+        except ValueError as err:
+            _log.warning("%s: making it again", err)
+            continue
+        if pair_key(data.object_name, data.support_name) != key:
+            _log.warning("%s holds the pair %s: making it again", shard, pair_key(data.object_name, data.support_name))
+            continue
+        manifest["pairs"][key] = {"file": f"shards/{key}.npz", "sha256": shard_digest(shard), "counts": data.counts()}
+        adopted += 1
+    if adopted:
+        _log.info("%s: %d shards on disk were missing from the manifest; recorded them", root, adopted)
+    return adopted
+
+
+def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: int | None = None, seed: int = 0,
+                     config: DatagenConfig = DatagenConfig(), progress: bool = True, stride: int = 1,
+                     offset: int = 0, ray: RayConfig | None = None, report: JobReport | None = None
+                     ) -> PlacementDataset:
+    """Generate (or resume) the dataset of `split` into `out`: the pairs `select_pairs` picks
+    (`offset`, `stride`, `limit`); return it loaded.
+
+    Jobs run in a local pool of `workers` processes, or on Ray with `ray` (docs/scale.md); either
+    way each worker writes its pair's shard itself and the manifest is kept here, from the
+    shards' SHA-256 the workers report (checked against the file this process reads, so `out` must
+    be a folder every node sees). A resumed run first records shards on disk the manifest lacks.
+    Pairs whose jobs failed on Ray (after its retries) raise `JobsFailed` at the end, naming them,
+    after everything else is written; `report`, if given, receives the run's `JobReport`."""
+    pairs = select_pairs(split, offset=offset, stride=stride, limit=limit)
     root = Path(out)
     (root / "shards").mkdir(parents=True, exist_ok=True)
-    pairs = dataset_pairs(split)[::stride][:limit]
     manifest_path = root / "manifest.json"
     manifest = {"version": FORMAT_VERSION, "split": split, "seed": seed, "pairs": {}}
     if manifest_path.exists():
         previous = read_manifest(root)
         if previous.get("split") != split or previous.get("seed") != seed:
-            raise ValueError(f"{root} holds split {previous.get('split')} seed {previous.get('seed')}, "
+            raise InputError(f"{root} holds split {previous.get('split')} seed {previous.get('seed')}, "
                              f"not {split} seed {seed}")
         manifest["pairs"] = previous["pairs"]
+    if _adopt_shards(root, manifest, pairs):
+        write_manifest(root, manifest)
     clouds_path = root / "clouds.npz"
     clouds = dict(np.load(clouds_path)) if clouds_path.exists() else {}
     # A resumed run may cover more pairs (a smaller stride) than the one that rendered the clouds.
@@ -226,24 +304,33 @@ def generate_dataset(split: str, out: str | Path, *, workers: int = 2, limit: in
             if entry.get("sha256", shard_digest(shard)) == shard_digest(shard):
                 continue
             _log.warning("%s differs from its recorded SHA-256 (truncated or changed): making it again", shard)
-        todo.append((o, s, seed, config, shard))
+        todo.append((key, (o, s, seed, config, shard)))
     # Interleave categories, so that a partly generated split is already a fair sample of it.
     todo = [todo[i] for i in np.random.default_rng(seed).permutation(len(todo))]
     bar = tqdm(total=len(pairs), initial=len(pairs) - len(todo), desc=f"datagen {split}", unit="pair",
                disable=not progress)
-    def record(key: str, counts: dict) -> None:
+    last_write = [time.monotonic()]
+
+    def record(key: str, result: tuple[dict, str]) -> None:
+        counts, digest = result
         file = f"shards/{key}.npz"
-        manifest["pairs"][key] = {"file": file, "sha256": shard_digest(root / file), "counts": counts}
-        write_manifest(root, manifest)
+        if not (root / file).is_file() or shard_digest(root / file) != digest:
+            raise RegraspError(f"{root / file}: the worker that made it wrote a shard this process does not see "
+                               f"(or sees changed); with a Ray cluster, --out must be a folder every node shares")
+        manifest["pairs"][key] = {"file": file, "sha256": digest, "counts": counts}
+        if time.monotonic() - last_write[0] > MANIFEST_EVERY_S:
+            write_manifest(root, manifest)
+            last_write[0] = time.monotonic()
         bar.update()
 
-    if workers <= 1:
-        for job in todo:
-            record(*_job(job))
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for future in as_completed([pool.submit(_job, job) for job in todo]):
-                record(*future.result())
-    bar.close()
-    write_manifest(root, manifest)
+    try:
+        outcome = run_jobs(_job, todo, record, workers=workers, ray=ray)
+    finally:
+        bar.close()
+        write_manifest(root, manifest)
+    if report is not None:
+        report.__dict__.update(outcome.__dict__)
+    if outcome.failures:
+        raise JobsFailed("pairs", outcome.failures, "; their shards are not written: run the same command again "
+                                                     "to make them")
     return PlacementDataset(root)

@@ -35,6 +35,8 @@ from scipy.spatial import ConvexHull, QhullError
 from tqdm import tqdm
 
 from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.distributed import JobsFailed, RayConfig, per_process, release_per_process, run_jobs
+from regrasp_tamp.errors import InputError
 from regrasp_tamp.physics.bullet import BulletOracle
 from regrasp_tamp.physics.protocol import pose_change
 from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
@@ -345,7 +347,7 @@ def make_samplers(methods: list[str], models_dir: str | None = None) -> dict:
 
     unknown = [m for m in methods if m not in LEARNED_VARIANTS and m not in BASELINES]
     if unknown:
-        raise ValueError(f"unknown method(s) {unknown}; choose from {[*LEARNED_VARIANTS, *BASELINES]}")
+        raise InputError(f"unknown method(s) {unknown}; choose from {[*LEARNED_VARIANTS, *BASELINES]}")
     learned = None
     if any(m in LEARNED_VARIANTS for m in methods):
         learned = PlacementSampler.load(models_dir) if models_dir else PlacementSampler.load()
@@ -365,31 +367,67 @@ def _rounded(values: dict, digits: int = 4) -> dict:
     return {k: (round(v, digits) if isinstance(v, float) else v) for k, v in values.items()}
 
 
+def _eval_state(dataset_dir: str, methods: tuple[str, ...], models_dir: str | None) -> tuple:
+    """A worker's samplers and dataset, made once per process."""
+    return make_samplers(list(methods), models_dir), PlacementDataset(dataset_dir)
+
+
+def _eval_job(dataset_dir: str, methods: tuple[str, ...], models_dir: str | None, object_name: str,
+              support_name: str, seed: int, options: dict) -> list[dict]:
+    """One (pair, round), wherever it runs: `evaluate_pair` for every method, in order, with an
+    oracle of its own (`datagen.fresh_oracle`: the verdicts do not depend on the jobs run before)."""
+    from regrasp_tamp.learning.datagen import fresh_oracle
+
+    samplers, dataset = per_process(_eval_state, dataset_dir, methods, models_dir)
+    with fresh_oracle() as oracle:
+        return [evaluate_pair(samplers[m], dataset, oracle, object_name, support_name, seed=seed, **options)
+                for m in methods]
+
+
 def evaluate_placement(dataset_dir: str, methods: list[str], limit: int | None = None, seed: int = 0,
                        point_noise_m: float = 0.0, include_ground: bool = False, mask_error_m: float = 0.0,
                        models_dir: str | None = None, rounds: int = 1,
-                       views: tuple[int, ...] | None = EVAL_VIEWS) -> dict:
+                       views: tuple[int, ...] | None = EVAL_VIEWS, workers: int = 1,
+                       ray: RayConfig | None = None, num_samples: int = 128) -> dict:
     """Rows per (pair, round, method) and, per method, the summary and the values per category
     pair (see the module doc); round r uses seed `seed + r`. `models_dir`: the learned sampler's
-    weights (default models/); `views`: see `evaluate_pair`."""
+    weights (default models/); `views`: see `evaluate_pair`; `num_samples`: placements drawn per
+    (pair, round, method), 128 in the protocol. Each (pair, round) is one job, run in
+    this process (`workers` 1), a pool of `workers` processes, or on Ray (`ray`; the dataset then
+    a folder every node sees); the rows are the same, in the same order, wherever they ran.
+    (pair, round)s that failed on Ray raise `JobsFailed` naming them."""
     if rounds < 1:
-        raise ValueError(f"rounds must be at least 1, got {rounds}")
+        raise InputError(f"rounds must be at least 1, got {rounds}")
     dataset = PlacementDataset(dataset_dir)
     pairs = [dataset.pair(k) for k in dataset.pairs]
     pairs = [(p.object_name, p.support_name) for p in pairs if include_ground or p.support_name != GROUND]
     if limit:
         pairs = pairs[:limit]
-    samplers = make_samplers(methods, models_dir)
-    oracle = BulletOracle()
+    samplers = make_samplers(methods, models_dir)  # refuses unknown methods before any job starts
+    options = {"point_noise_m": point_noise_m, "mask_error_m": mask_error_m, "views": views,
+               "num_samples": num_samples}
+    jobs = [(f"{o}__{s}#round{r}", (str(dataset_dir), tuple(samplers), models_dir, o, s, seed + r, options))
+            for r in range(rounds) for o, s in pairs]
+    results: dict[str, list[dict]] = {}
+    bar = tqdm(total=len(jobs), desc="eval placement", unit="pair")
+
+    def record(key: str, rows_of_job: list[dict]) -> None:
+        results[key] = rows_of_job
+        bar.update()
+
+    try:
+        outcome = run_jobs(_eval_job, jobs, record, workers=workers, ray=ray)
+    finally:
+        bar.close()
+        release_per_process()
+    if outcome.failures:
+        raise JobsFailed("(pair, round) jobs", outcome.failures)
     rows = []
-    jobs = [(r, o, s) for r in range(rounds) for o, s in pairs]
-    for r, object_name, support_name in tqdm(jobs, desc="eval placement", unit="pair"):
-        for method, sampler in samplers.items():
-            row = evaluate_pair(sampler, dataset, oracle, object_name, support_name, seed=seed + r,
-                                point_noise_m=point_noise_m, mask_error_m=mask_error_m, views=views)
+    for key, (_, _, _, object_name, support_name, job_seed, _) in jobs:
+        for method, row in zip(samplers, results[key]):
             rows.append({"pair": f"{object_name}__{support_name}", "category_pair": category_pair(object_name,
                                                                                              support_name),
-                         "method": method, "round": r, "seed": seed + r, **row})
+                         "method": method, "round": job_seed - seed, "seed": job_seed, **row})
     summary, by_category = {}, {}
     for method in samplers:
         mine = [r for r in rows if r["method"] == method]

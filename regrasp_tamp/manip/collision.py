@@ -30,9 +30,12 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.tree import BodyIndex
 from pydrake.planning import BodyShapeDescription, SceneGraphCollisionChecker
 
+from regrasp_tamp.assets.library import library_models
+from regrasp_tamp.errors import InputError
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
 from regrasp_tamp.manip.dense import compute_sweep_radii, first_collision_certified
 from regrasp_tamp.manip.held_shapes import convex_shape, held_object_hulls
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.sim.robot import ARM_JOINTS, ur5_dh_forward_kinematics
 from regrasp_tamp.sim.station import GRIPPER_JOINTS, Station, StationConfig, build_station
@@ -76,25 +79,26 @@ class _State:
 class CollisionWorld:
     """Drake's collision checker for one scene, with an arrangement, a finger opening and a held object.
 
-    `scene` gives the objects (their assets and initial poses); `build_station` is called with
-    `PLANNING_STATION_CONFIG` (continuous plant, no cameras) and the checker takes ownership of
-    its diagram. A scene object held in the gripper starts attached, fingers at its grasp width;
-    otherwise the fingers start fully open.
+    `scene` gives the objects (their initial poses) and `models` their shapes by scene name (default:
+    the library assets the scene names); `build_station` is called with `PLANNING_STATION_CONFIG`
+    (continuous plant, no cameras) and the checker takes ownership of its diagram. A scene object
+    held in the gripper starts attached, fingers at its grasp width; otherwise the fingers start
+    fully open.
     """
 
-    def __init__(self, scene: Scene, *, padding_m: float = 0.0):
-        station = build_station(scene, PLANNING_STATION_CONFIG)
-        self.scene = scene
+    def __init__(self, scene: Scene, models: Mapping[str, ObjectModel] | None = None, *, padding_m: float = 0.0):
+        models = library_models(scene) if models is None else models
+        station = build_station(scene, PLANNING_STATION_CONFIG, models=models)
+        self.scene, self.models = scene, dict(models)
         self.arm, self.gripper, self.object_instances = station.arm, station.gripper, dict(station.objects)
         self._body_names = self._name_bodies(station)
-        self._object_assets = {o.name: o.asset for o in scene.objects}
         self.checker = SceneGraphCollisionChecker(
             model=station.diagram, robot_model_instances=[station.arm, station.gripper],
             edge_step_size=0.01, env_collision_padding=padding_m, self_collision_padding=0.0)
         plant = self.plant
         self._arm_index = np.array([plant.GetJointByName(j, self.arm).position_start() for j in ARM_JOINTS])
         self._finger_index = np.array([plant.GetJointByName(j, self.gripper).position_start() for j in GRIPPER_JOINTS])
-        self._object_start = {name: plant.GetBodyByName(self._object_assets[name], m).floating_positions_start()
+        self._object_start = {name: plant.GetBodyByName(self.models[name].name, m).floating_positions_start()
                               for name, m in self.object_instances.items()}
         self.gripper_base = plant.GetBodyByName("gripper_base", self.gripper)
         self.X_BG = plant.GetFrameByName("grasp_frame", self.gripper).GetFixedPoseInBodyFrame().GetAsMatrix4()
@@ -160,9 +164,6 @@ class CollisionWorld:
         """Current X_WO of every object in the scene (not held, hidden or parked after leaving the hand)."""
         return {name: self.object_pose(name) for name in self.object_instances if name not in self._parked_names}
 
-    def object_asset(self, name: str) -> str:
-        return self._object_assets[name]
-
     def object_pose(self, name: str) -> np.ndarray:
         s = self._object_start[name]
         wxyz = self._q[s:s + 4]
@@ -204,15 +205,15 @@ class CollisionWorld:
         if held is None:
             return
         if held.grasp.width > GRIPPER_MAX_OPENING_M:
-            raise ValueError(f"grasp of '{held.name}' is {held.grasp.width * 1000:.1f} mm wide, wider than the gripper")
+            raise InputError(f"grasp of '{held.name}' is {held.grasp.width * 1000:.1f} mm wide, wider than the gripper")
         self._write_object_pose(held.name, self._parked())
         self._parked_names.add(held.name)
         self.set_gripper_opening(held.grasp.width)
         if attached and not same:
             X_BO = RigidTransform(self.X_BG @ np.linalg.inv(X_OG_from_grasp(held.grasp)))
-            asset = self._object_assets[held.name]
-            shapes = [BodyShapeDescription(convex_shape(h, f"{asset}_{i}"), X_BO, self.plant.GetModelInstanceName(
-                self.gripper), "gripper_base") for i, h in enumerate(held_object_hulls(asset))]
+            model = self.models[held.name]
+            shapes = [BodyShapeDescription(convex_shape(h, f"{model.name}_{i}"), X_BO, self.plant.GetModelInstanceName(
+                self.gripper), "gripper_base") for i, h in enumerate(held_object_hulls(model))]
             if self.checker.AddCollisionShapes(HELD_GROUP, shapes) != len(shapes):
                 raise RuntimeError(f"could not attach the collision shapes of '{held.name}' to the gripper")
 
@@ -343,7 +344,7 @@ class CollisionWorld:
             held_vertices_B = None
             if held is not None:
                 X_BO = self.X_BG @ np.linalg.inv(X_OG_from_grasp(held.grasp))
-                vertices_O = np.concatenate([h.vertices for h in held_object_hulls(self._object_assets[held.name])])
+                vertices_O = np.concatenate([h.vertices for h in held_object_hulls(self.models[held.name])])
                 held_vertices_B = vertices_O @ X_BO[:3, :3].T + X_BO[:3, 3]
             self._radii[key] = compute_sweep_radii(self.checker, self.arm, self.gripper, self.gripper_base,
                                                    held_vertices_B)

@@ -3,8 +3,9 @@
 A sampler's pose is good to a centimetre or so: it may float above its support or sink into it.
 `settle` translates the object along z_W (orientation kept) until its lowest contact with the
 support, the table or any other resting object is `gap_m` away, so that the release drops it by
-no more than that and the descent check sees the object's true clearance. Geometry is the assets'
-convex parts (the same shapes the collision checker and the physics use): exact ray casts of
+no more than that and the descent check sees the object's true clearance. Geometry is the object
+models' convex parts (`parts`: the same shapes the collision checker and the physics use; a library
+asset's or an estimate's, whichever the planner was given): exact ray casts of
 vertices against convex polytopes, both ways (object vertices down onto the others' parts, their
 vertices up into the object's parts), so vertex-face contacts are found in either direction.
 """
@@ -16,29 +17,35 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.object_model import ObjectModel
 
 DOWN = np.array([0.0, 0.0, -1.0])
 
 
 @dataclass(frozen=True)
 class Polytope:
-    """A convex part as halfspaces n_i . x <= b_i (frame of its asset) and its vertices."""
+    """A convex part as halfspaces n_i . x <= b_i (frame O of its model) and its vertices."""
 
     normals: np.ndarray  # (F, 3)
     offsets: np.ndarray  # (F,)
     vertices: np.ndarray  # (V, 3)
 
 
-@functools.cache
-def asset_polytopes(asset_name: str) -> tuple[Polytope, ...]:
+_POLYTOPES: dict[str, tuple[Polytope, ...]] = {}  # by the model's `cache_folder` (unique to its shape)
+
+
+def model_polytopes(model: ObjectModel) -> tuple[Polytope, ...]:
+    """The model's convex parts (`model.parts`, in O) as polytopes; `model` is an `ObjectModel`."""
+    if model.cache_folder in _POLYTOPES:
+        return _POLYTOPES[model.cache_folder]
     out = []
-    for part in get_asset(asset_name).parts:
+    for part in model.parts:
         mesh = part.mesh
         normals = np.asarray(mesh.face_normals, float)
         offsets = np.einsum("ij,ij->i", normals, mesh.vertices[mesh.faces[:, 0]])
         out.append(Polytope(normals, offsets, np.asarray(mesh.vertices, float)))
-    return tuple(out)
+    _POLYTOPES[model.cache_folder] = tuple(out)
+    return _POLYTOPES[model.cache_folder]
 
 
 @dataclass(frozen=True)
@@ -74,16 +81,20 @@ def _single(poly: Polytope) -> PolytopeSet:
     return PolytopeSet(poly.normals, poly.offsets, np.zeros(1, int), poly.vertices, np.zeros(1, int))
 
 
-@functools.cache
-def _asset_set(asset_name: str) -> PolytopeSet:
-    return _stacked([_single(P) for P in asset_polytopes(asset_name)])
+_SETS: dict[str, PolytopeSet] = {}
 
 
-def _posed(assets_at: list[tuple[str, np.ndarray]]) -> PolytopeSet | None:
-    """The convex parts of each asset at its pose X_WO, in W, as one set (None if there are none)."""
+def _model_set(model: ObjectModel) -> PolytopeSet:
+    if model.cache_folder not in _SETS:
+        _SETS[model.cache_folder] = _stacked([_single(P) for P in model_polytopes(model)])
+    return _SETS[model.cache_folder]
+
+
+def _posed(models_at: list[tuple[ObjectModel, np.ndarray]]) -> PolytopeSet | None:
+    """The convex parts of each model at its pose X_WO, in W, as one set (None if there are none)."""
     sets = []
-    for name, X_WO in assets_at:
-        S, R, p = _asset_set(name), X_WO[:3, :3], X_WO[:3, 3]
+    for model, X_WO in models_at:
+        S, R, p = _model_set(model), X_WO[:3, :3], X_WO[:3, 3]
         normals = S.normals @ R.T
         sets.append(PolytopeSet(normals, S.offsets + normals @ p, S.face_starts, S.vertices @ R.T + p,
                                 S.vertex_starts))
@@ -156,11 +167,11 @@ def _moves(points: np.ndarray, u: np.ndarray, polys: PolytopeSet | None, groups:
     return free, stuck
 
 
-def _clearances(object_asset: str, X_WOs: np.ndarray, theirs: PolytopeSet | None,
+def _clearances(model: ObjectModel, X_WOs: np.ndarray, theirs: PolytopeSet | None,
                 table_z: float | None) -> tuple[np.ndarray, np.ndarray]:
     """`vertical_clearance` of the object at each of the poses X_WOs (K, 4, 4) above `theirs`, in one pass."""
-    mine = _posed([(object_asset, X) for X in X_WOs])
-    S, K = _asset_set(object_asset), len(X_WOs)
+    mine = _posed([(model, X) for X in X_WOs])
+    S, K = _model_set(model), len(X_WOs)
     gap, depth = _moves(mine.vertices, DOWN, theirs, K, point_group=np.repeat(np.arange(K), len(S.vertices)))
     if theirs is not None:
         gap_up, depth_up = _moves(theirs.vertices, -DOWN, mine, K,
@@ -173,22 +184,22 @@ def _clearances(object_asset: str, X_WOs: np.ndarray, theirs: PolytopeSet | None
     return gap, depth
 
 
-def vertical_clearance(object_asset: str, X_WO: np.ndarray, others: list[tuple[str, np.ndarray]],
+def vertical_clearance(model: ObjectModel, X_WO: np.ndarray, others: list[tuple[ObjectModel, np.ndarray]],
                        table_z: float | None) -> tuple[float, float]:
     """(gap, depth) of the object at X_WO above everything else: `gap` how far it can drop along -z_W
     before touching (inf: nothing below), `depth` how far it must rise to clear what it is sunk into."""
-    gap, depth = _clearances(object_asset, np.asarray(X_WO, float)[None], _posed(others), table_z)
+    gap, depth = _clearances(model, np.asarray(X_WO, float)[None], _posed(others), table_z)
     return float(gap[0]), float(depth[0])
 
 
-def settle_all(object_asset: str, X_WOs: list[np.ndarray], others: list[tuple[str, np.ndarray]],
+def settle_all(model: ObjectModel, X_WOs: list[np.ndarray], others: list[tuple[ObjectModel, np.ndarray]],
                table_z: float | None, *, gap_m: float = 0.002, max_shift_m: float = 0.03, iterations: int = 6,
                max_points: int = 20_000) -> list[np.ndarray | None]:
-    """`settle` of each pose in `X_WOs` against the same `others`, cast together (`max_points`
-    object vertices at a time)."""
+    """`settle` of each pose in `X_WOs` against the same `others` ((model, X_WO) pairs), cast together
+    (`max_points` object vertices at a time)."""
     X = np.array(X_WOs, float).reshape(-1, 4, 4)
     theirs = _posed(others)
-    chunk = max(1, max_points // len(_asset_set(object_asset).vertices))
+    chunk = max(1, max_points // len(_model_set(model).vertices))
     shift = np.zeros(len(X))
     out: list[np.ndarray | None] = [None] * len(X)
     active = np.arange(len(X))
@@ -196,7 +207,7 @@ def settle_all(object_asset: str, X_WOs: list[np.ndarray], others: list[tuple[st
         if not len(active):
             break
         gap, depth = (np.concatenate(c) for c in zip(*(
-            _clearances(object_asset, X[active[k:k + chunk]], theirs, table_z)
+            _clearances(model, X[active[k:k + chunk]], theirs, table_z)
             for k in range(0, len(active), chunk))))
         sunk = depth > 0.0  # sunk in: rise out, then look again (rising may meet an overhang)
         moving = sunk | np.isfinite(gap)  # else nothing below it
@@ -211,12 +222,12 @@ def settle_all(object_asset: str, X_WOs: list[np.ndarray], others: list[tuple[st
     return out
 
 
-def settle(object_asset: str, X_WO: np.ndarray, others: list[tuple[str, np.ndarray]], table_z: float | None,
+def settle(model: ObjectModel, X_WO: np.ndarray, others: list[tuple[ObjectModel, np.ndarray]], table_z: float | None,
            *, gap_m: float = 0.002, max_shift_m: float = 0.03, iterations: int = 6) -> np.ndarray | None:
     """X_WO shifted along z_W so the object rests `gap_m` above its first contact below, or None when
     that takes more than `max_shift_m` (the proposal was not near a resting pose there)."""
-    return settle_all(object_asset, [X_WO], others, table_z, gap_m=gap_m, max_shift_m=max_shift_m,
+    return settle_all(model, [X_WO], others, table_z, gap_m=gap_m, max_shift_m=max_shift_m,
                       iterations=iterations)[0]
 
 
-__all__ = ["Polytope", "asset_polytopes", "ray_hits", "settle", "settle_all", "vertical_clearance"]
+__all__ = ["Polytope", "model_polytopes", "ray_hits", "settle", "settle_all", "vertical_clearance"]

@@ -7,8 +7,10 @@ from collections.abc import Mapping
 import numpy as np
 from pydrake.math import RigidTransform
 
-from regrasp_tamp.assets.library import asset_sdf, get_asset
+from regrasp_tamp.assets.library import asset_sdf
+from regrasp_tamp.assets.table import table_sdf
 from regrasp_tamp.manip.collision import TABLE_BODY
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.station import GRIPPER_JOINTS
@@ -22,7 +24,7 @@ class GripperProbe:
     them with G at X_WG? The gripper's shape is the same in every arm configuration (and when G is
     flipped), so a grasp whose gripper collides can be rejected without IK."""
 
-    def __init__(self, scene: Scene, opening_m: float):
+    def __init__(self, scene: Scene, models: Mapping[str, ObjectModel], opening_m: float):
         from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
         from pydrake.planning import RobotDiagramBuilder
 
@@ -30,13 +32,13 @@ class GripperProbe:
         plant, parser = builder.plant(), builder.parser()
         parser.SetAutoRenaming(True)
         gripper = parser.AddModels(str(SDF_DIR / "gripper.sdf"))[0]
-        table = parser.AddModels(str(SDF_DIR / "table.sdf"))[0]
+        table = parser.AddModels(str(table_sdf(scene.table_size_m)))[0]
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(TABLE_BODY, table), RigidTransform(scene.X_WT))
-        models = {o.name: (parser.AddModels(str(asset_sdf(get_asset(o.asset))))[0], o.asset) for o in scene.objects}
+        instances = {o.name: parser.AddModels(str(asset_sdf(models[o.name])))[0] for o in scene.objects}
         plant.Finalize()
         self._diagram = builder.Build()
         self._plant = plant
-        self._bodies = {name: plant.GetBodyByName(asset, model) for name, (model, asset) in models.items()}
+        self._bodies = {name: plant.GetBodyByName(models[name].name, instance) for name, instance in instances.items()}
         environment = GeometrySet()
         for body in [plant.GetBodyByName(TABLE_BODY, table), *self._bodies.values()]:
             environment.Add(plant.GetCollisionGeometriesForBody(body))

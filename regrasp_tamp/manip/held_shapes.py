@@ -3,7 +3,7 @@
 Each shape added to a `SceneGraphCollisionChecker` costs ~4 ms, so a 31-piece spoon would cost
 0.1 s per grasp: the parts, ordered along the asset's longest extent, are cut into at most
 `HELD_MAX_HULLS` contiguous groups whose hulls have the least total volume (`_hull_cuts`, cached on
-disk with the asset's model). The hulls contain the exact parts, so the held object is checked
+disk in the model's cache folder). The hulls contain the exact parts, so the held object is checked
 conservatively.
 """
 
@@ -19,7 +19,7 @@ from pydrake.common import MemoryFile
 from pydrake.geometry import Box, Convex, InMemoryMesh, Mesh
 from scipy.spatial import ConvexHull
 
-from regrasp_tamp.assets.library import LIBRARY_VERSION, get_asset
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import cache_dir
 
 HELD_MAX_HULLS = 4
@@ -37,19 +37,19 @@ def shape_points(shape) -> np.ndarray:
     raise TypeError(f"no bounding points for shape {type(shape).__name__}")
 
 
-@functools.cache
-def held_object_hulls(asset_name: str, max_hulls: int = HELD_MAX_HULLS) -> tuple[trimesh.Trimesh, ...]:
-    """At most `max_hulls` convex hulls (in O) covering the asset's convex parts.
+@functools.cache  # by the model's identity: library assets and estimates are made once
+def held_object_hulls(model: ObjectModel, max_hulls: int = HELD_MAX_HULLS) -> tuple[trimesh.Trimesh, ...]:
+    """At most `max_hulls` convex hulls (in O) covering the model's convex parts.
 
-    The parts are ordered along the asset's longest extent and cut into contiguous groups; the cuts
-    minimise the total hull volume (`_hull_cuts`, cached on disk with the asset's model).
+    The parts are ordered along the model's longest extent and cut into contiguous groups; the cuts
+    minimise the total hull volume (`_hull_cuts`, cached on disk in the model's cache folder).
     """
-    parts = [p.mesh for p in get_asset(asset_name).parts]
+    parts = [p.mesh for p in model.parts]
     if len(parts) <= max_hulls:
         return tuple(trimesh.convex.convex_hull(p.vertices) for p in parts)
     order = _along_longest_extent(parts)
     return tuple(trimesh.convex.convex_hull(np.concatenate([parts[k].vertices for k in order[i:j]]))
-                 for i, j in _hull_cuts(asset_name, max_hulls))
+                 for i, j in _hull_cuts(model, max_hulls))
 
 
 def _along_longest_extent(parts: list[trimesh.Trimesh]) -> np.ndarray:
@@ -58,13 +58,13 @@ def _along_longest_extent(parts: list[trimesh.Trimesh]) -> np.ndarray:
     return np.argsort([p.vertices[:, axis].mean() for p in parts])
 
 
-def _hull_cuts(asset_name: str, max_hulls: int) -> list[tuple[int, int]]:
+def _hull_cuts(model: ObjectModel, max_hulls: int) -> list[tuple[int, int]]:
     """The groups (i, j) of the ordered parts order[i:j] whose hulls have the least total volume
     (dynamic programming over every contiguous group's hull; 0.1-0.6 s, so kept in the cache)."""
-    path = cache_dir() / LIBRARY_VERSION / asset_name / f"held_hulls_v{HULL_CUTS_VERSION}_{max_hulls}.json"
+    path = cache_dir() / model.cache_folder / f"held_hulls_v{HULL_CUTS_VERSION}_{max_hulls}.json"
     if path.exists():
         return [tuple(group) for group in json.loads(path.read_text())]
-    parts = [p.mesh for p in get_asset(asset_name).parts]
+    parts = [p.mesh for p in model.parts]
     order = _along_longest_extent(parts)
     n = len(parts)
     points = [np.concatenate([parts[k].vertices for k in order[i:]]) for i in range(n)]

@@ -29,7 +29,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.gripper import (
     FINGER_CLEARANCE_M,
     GRIPPER_MAX_OPENING_M,
@@ -42,6 +41,7 @@ from regrasp_tamp.manip.collision import DEFAULT_STEP_M, TABLE_BODY, CollisionWo
 from regrasp_tamp.manip.grasp_synthesis import GraspCandidate
 from regrasp_tamp.manip.gripper_probe import GripperProbe
 from regrasp_tamp.manip.kinematics import ArmIK, IkFailure, IkResult
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.scene import Grasp, Scene
 
 TARGET_GRASP_SURFACE_TOL_M = 0.006  # a target grasp's contacts may lie this far from the target's mesh
@@ -137,20 +137,22 @@ def _translate(X: np.ndarray, d: np.ndarray) -> np.ndarray:
     return out
 
 
-def target_grasp_infeasibility(scene: Scene) -> str | None:
+def target_grasp_infeasibility(scene: Scene, target: ObjectModel | None = None) -> str | None:
     """Why the scene's target grasp can never be achieved by this gripper, or None: its contact
-    points wider apart than the open gripper (less the finger clearance), or off the target's surface."""
+    points wider apart than the open gripper (less the finger clearance), or (given the target's
+    model `target`, the grasp in its frame) off the model's surface."""
     import trimesh
 
     grasp = scene.target_grasp
     if grasp.width > MAX_GRASP_WIDTH_M:
         return (f"target grasp infeasible for the gripper: its contact points are {grasp.width * 1000:.1f} mm "
                 f"apart, the gripper closes on at most {MAX_GRASP_WIDTH_M * 1000:.0f} mm")
-    mesh = get_asset(scene.object(scene.target_object).asset).mesh
-    _, distance, _ = trimesh.proximity.closest_point(mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
+    if target is None:
+        return None
+    _, distance, _ = trimesh.proximity.closest_point(target.mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
     if distance.max() > TARGET_GRASP_SURFACE_TOL_M:
         return (f"target grasp infeasible: a contact point lies {distance.max() * 1000:.1f} mm from the surface of "
-                f"'{scene.target_object}'")
+                f"'{scene.target_object}' as modelled ({target.name})")
     return None
 
 
@@ -208,7 +210,7 @@ class OperationChecker:
         """Does the gripper alone (open, or at `opening_m`), with G at X_WG, meet the table or an
         object of `arrangement`? (`GripperProbe`, built on first use; no IK.)"""
         if self._probe is None:
-            self._probe = GripperProbe(self.world.scene, self.config.approach_opening_m)
+            self._probe = GripperProbe(self.world.scene, self.world.models, self.config.approach_opening_m)
         return self._probe.collides(X_WG, arrangement, opening_m)
 
     # ---- helpers ---------------------------------------------------------------------------

@@ -7,7 +7,8 @@ import functools
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from regrasp_tamp.assets.library import Asset, asset_sdf
+from regrasp_tamp.assets.library import asset_sdf
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.physics.protocol import (
     NOMINAL,
     TILT_AXES,
@@ -37,7 +38,7 @@ class BulletOracle:
         plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=self.client)
         self.ground = pybullet.createMultiBody(0, plane, physicsClientId=self.client)
 
-    def _shapes_of(self, asset: Asset) -> list[int]:
+    def _shapes_of(self, asset: ObjectModel) -> list[int]:
         """Compound collision shapes of the asset's convex parts (PyBullet takes <= 16 per compound)."""
         if asset.name not in self._shapes:
             folder = asset_sdf(asset).parent
@@ -50,7 +51,7 @@ class BulletOracle:
         return self._shapes[asset.name]
 
     @staticmethod
-    def _principal(asset: Asset) -> np.ndarray:
+    def _principal(asset: ObjectModel) -> np.ndarray:
         """X_OI: the inertial frame I (centre of mass, principal axes) in the asset frame O."""
         values, vectors = np.linalg.eigh(asset.I_SScm_O)
         if np.linalg.det(vectors) < 0:
@@ -59,7 +60,7 @@ class BulletOracle:
         X[:3, :3], X[:3, 3] = vectors, asset.p_OScm
         return X
 
-    def _create(self, asset: Asset, X_WO: np.ndarray, dynamics: Dynamics) -> int:
+    def _create(self, asset: ObjectModel, X_WO: np.ndarray, dynamics: Dynamics) -> int:
         X_OI = self._principal(asset)
         inertia_diag = np.linalg.eigh(asset.I_SScm_O)[0] * dynamics.mass_scale
         shapes = self._shapes_of(asset)
@@ -117,7 +118,7 @@ class BulletOracle:
                 still = 0
         return t, False
 
-    def settled_support_pose(self, support: Asset, dynamics: Dynamics = NOMINAL) -> np.ndarray:
+    def settled_support_pose(self, support: ObjectModel, dynamics: Dynamics = NOMINAL) -> np.ndarray:
         """X_WS of the support after it settles on the ground from its canonical pose."""
         key = support.name if dynamics == NOMINAL else None
         if key in self._settled:
@@ -136,7 +137,7 @@ class BulletOracle:
         self.pb.setPhysicsEngineParameter(fixedTimeStep=self.config.time_step_s, numSolverIterations=50,
                                           physicsClientId=self.client)
 
-    def drop(self, obj: Asset, support: Asset | None, X_SO_start: np.ndarray,
+    def drop(self, obj: ObjectModel, support: ObjectModel | None, X_SO_start: np.ndarray,
              dynamics: Dynamics = NOMINAL) -> np.ndarray:
         """Release the object at X_SO_start above the settled support; return its resting X_SO."""
         X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)
@@ -152,7 +153,7 @@ class BulletOracle:
                 if b is not None:
                     self.pb.removeBody(b, physicsClientId=self.client)
 
-    def recovers(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, tilt_deg: float = 3.0,
+    def recovers(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, tilt_deg: float = 3.0,
                  tol_m: float = 0.01, tol_deg: float = 5.0) -> bool:
         """Whether the resting pose X_SO is a stable equilibrium, not a balanced one (a hammer standing
         on its handle, which a deterministic simulation may keep upright): released tilted by
@@ -161,7 +162,7 @@ class BulletOracle:
         return all(self.recovers_from_tilt(obj, support, X_SO, axis, tilt_deg, tol_m, tol_deg)
                    for axis in range(len(TILT_AXES)))
 
-    def recovers_from_tilt(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, axis: int,
+    def recovers_from_tilt(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, axis: int,
                            tilt_deg: float = 3.0, tol_m: float = 0.01, tol_deg: float = 5.0) -> bool:
         """`recovers` for one of its tilts: about `TILT_AXES[axis]` (in W)."""
         X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
@@ -175,7 +176,8 @@ class BulletOracle:
         d_m, d_deg = pose_change(X_SO, self.drop(obj, support, np.linalg.inv(X_WS) @ X_start))
         return d_m <= tol_m and d_deg <= tol_deg
 
-    def rest_pose(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, max_shift_m: float) -> np.ndarray | None:
+    def rest_pose(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray,
+                  max_shift_m: float) -> np.ndarray | None:
         """Where the object released at X_SO comes to rest (X_SO) if the protocol passes it there; one
         that fails by coming to rest within `max_shift_m` (toppled, slid or still moving: a tilted
         proposal that falls flat) gets a second check from its resting pose. None if neither passes."""
@@ -188,7 +190,7 @@ class BulletOracle:
                 return None
         return result.X_SO_rest
 
-    def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
+    def check(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray,
               dynamics: Dynamics = NOMINAL) -> StabilityResult:
         c = self.config
         X_WS = self.settled_support_pose(support, dynamics) if support is not None else np.eye(4)

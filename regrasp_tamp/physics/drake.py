@@ -17,7 +17,8 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from regrasp_tamp.assets.library import Asset, asset_sdf
+from regrasp_tamp.assets.library import asset_sdf
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.physics.protocol import NOMINAL, Dynamics, OracleConfig, StabilityResult, verdict
 
@@ -40,7 +41,7 @@ class DrakeOracle:
         self._diagrams: dict[tuple[str | None, str | None], tuple] = {}
         self._settled: dict[str, np.ndarray] = {}
 
-    def _build(self, obj: Asset | None, support: Asset | None):
+    def _build(self, obj: ObjectModel | None, support: ObjectModel | None):
         """(diagram, plant, scene graph, object body, support body) on the table; None for a body left out."""
         key = (obj.name if obj is not None else None, support.name if support is not None else None)
         if key not in self._diagrams:
@@ -62,7 +63,7 @@ class DrakeOracle:
             self._diagrams[key] = (diagram, plant, scene_graph, object_body, support_body)
         return self._diagrams[key]
 
-    def settled_support_pose(self, support: Asset) -> np.ndarray:
+    def settled_support_pose(self, support: ObjectModel) -> np.ndarray:
         """X_WS of the support after it settles on the table from its canonical pose (found once)."""
         if support.name not in self._settled:
             diagram, plant, _, _, support_body = self._build(None, support)
@@ -73,7 +74,7 @@ class DrakeOracle:
             self._settled[support.name] = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
         return self._settled[support.name]
 
-    def check(self, obj: Asset, support: Asset | None, X_SO: np.ndarray,
+    def check(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray,
               dynamics: Dynamics = NOMINAL, raise_m: float | None = None) -> StabilityResult:
         """The protocol: the object dropped from `raise_m` (default the protocol's) above X_SO; 0 is
         how the robot lets it go, in place."""
@@ -106,7 +107,8 @@ class DrakeOracle:
         return StabilityResult(stable, reason, np.linalg.inv(X_WS_rest) @ X_WO_rest, np.zeros((0, 3)), dp, dth, sp,
                                sth, simulator.get_context().get_time() - start)
 
-    def rest_pose(self, obj: Asset, support: Asset | None, X_SO: np.ndarray, max_shift_m: float) -> np.ndarray | None:
+    def rest_pose(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray,
+                  max_shift_m: float) -> np.ndarray | None:
         """X_SO where the object, let go in place at X_SO, comes to rest on the support (or the table): where it
         stays, or, when it topples, slides or sinks by at most `max_shift_m` and stays there when let go
         again (as `BulletOracle.rest_pose`; 0: only where it stays). None if it does neither (fell off,

@@ -27,6 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from regrasp_tamp.assets.library import Asset, get_asset
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import cache_dir
 from regrasp_tamp.physics.bullet import bullet_oracle
 
@@ -47,6 +48,7 @@ class _Worker:
         self.lost = False
         self.sent = 0
         self.replies: dict[int, object] = {}
+        self.models_sent: set[str] = set()  # names of the models (other than library assets) it holds
         atexit.register(self.close)
 
     def available(self) -> bool:
@@ -56,6 +58,18 @@ class _Worker:
         if not self.ready and select.select([self.process.stdout], [], [], 0)[0]:
             self.ready = self.process.stdout.readline() == _READY
         return self.ready
+
+    def carried(self, model: ObjectModel | None) -> tuple[str, object] | None:
+        """A model as a request carries it: a library asset by name (the worker has the library), any
+        other model (an estimate) whole the first time (pickling one takes ~50 ms), then by name."""
+        if model is None:
+            return None
+        if isinstance(model, Asset):
+            return "asset", model.name
+        if model.name in self.models_sent:
+            return "known", model.name
+        self.models_sent.add(model.name)
+        return "model", model
 
     def submit(self, request: tuple) -> int:
         self.sent += 1
@@ -101,15 +115,31 @@ def start_worker() -> None:
     _worker()
 
 
-def _run(method: str, obj: str, support: str | None, X_SO: np.ndarray, *args):
-    """`bullet_oracle().method(...)` with the assets named; "drake_M": `drake_oracle().M(...)`."""
+_RECEIVED: dict[str, ObjectModel] = {}  # in the worker: the models sent whole, by name
+
+
+def _received(carried: tuple[str, object] | None) -> ObjectModel | None:
+    """The model a request carries (`_Worker.carried`)."""
+    if carried is None:
+        return None
+    how, what = carried
+    if how == "asset":
+        return get_asset(what)
+    if how == "model":
+        _RECEIVED[what.name] = what
+        return what
+    return _RECEIVED[what]
+
+
+def _run(method: str, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, *args):
+    """`bullet_oracle().method(...)`; "drake_M": `drake_oracle().M(...)`."""
     if method.startswith("drake_"):
         from regrasp_tamp.physics.drake import drake_oracle
 
         oracle, method = drake_oracle(), method.removeprefix("drake_")
     else:
         oracle = bullet_oracle()
-    return getattr(oracle, method)(get_asset(obj), support and get_asset(support), X_SO, *args)
+    return getattr(oracle, method)(obj, support, X_SO, *args)
 
 
 class Pending:
@@ -117,8 +147,9 @@ class Pending:
     the worker has died)."""
 
     def __init__(self, worker: _Worker, request: tuple):
+        method, obj, support, X_SO, *args = request
         self.worker, self.request = worker, request
-        self.number = worker.submit(request)
+        self.number = worker.submit((method, worker.carried(obj), worker.carried(support), X_SO, *args))
 
     def result(self):
         try:
@@ -128,20 +159,20 @@ class Pending:
             return _run(*self.request)
 
 
-def in_worker(method: str, obj: Asset, support: Asset | None, X_SO: np.ndarray, *args) -> Pending | None:
+def in_worker(method: str, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, *args) -> Pending | None:
     """`bullet_oracle().method(obj, support, X_SO, *args)` started in the worker (`recovers_from_tilt`
     or `rest_pose`; "drake_M": `drake_oracle().M`), or None when the worker is not ready."""
     worker = _worker()
     if worker is None or not worker.available():
         return None
     try:
-        return Pending(worker, (method, obj.name, support and support.name, X_SO, *args))
+        return Pending(worker, (method, obj, support, X_SO, *args))
     except OSError:  # the worker has died
         worker.mark_lost()
         return None
 
 
-def tilt_verdicts(obj: Asset, support: Asset | None, X_SO: np.ndarray, axes: Sequence[int],
+def tilt_verdicts(obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, axes: Sequence[int],
                   tilt_deg: float) -> dict[int, bool]:
     """`bullet_oracle().recovers_from_tilt` of the resting pose X_SO for `axes`: all of them, every
     second one in the worker, when it is ready; else here, in order, up to the first that fails."""
@@ -158,8 +189,8 @@ def tilt_verdicts(obj: Asset, support: Asset | None, X_SO: np.ndarray, axes: Seq
 
 
 def _serve() -> None:
-    """The worker's loop: a numbered request (method, object, support or None, X_SO, *args) in, the
-    numbered answer out."""
+    """The worker's loop: a numbered request (method, object, support or None, X_SO, *args; the models
+    as `_Worker.carried` carries them) in, the numbered answer out."""
     replies = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)  # PyBullet prints to stdout: keep it off the replies
     requests = sys.stdin.buffer
@@ -171,7 +202,8 @@ def _serve() -> None:
             number, request = pickle.load(requests)
         except EOFError:
             return
-        pickle.dump((number, _run(*request)), replies)
+        method, obj, support, X_SO, *args = request
+        pickle.dump((number, _run(method, _received(obj), _received(support), X_SO, *args)), replies)
         replies.flush()
 
 

@@ -47,11 +47,12 @@ def make_sampler(name: str, models_dir: str | None = None, threads: int | None =
     """A placement sampler for the planner by name: the learned one (the weights in `models_dir`,
     default the shipped ones; shown the object in all `INPUT_TURNS`, CEM on the 8 best proposals,
     no clearance check, `threads` torch threads, default `PLANNER_THREADS`) or a baseline."""
+    from regrasp_tamp.errors import InputError
     from regrasp_tamp.placement.baselines import HeuristicSampler, RandomSampler
     from regrasp_tamp.placement.sampler import MODELS_DIR, PlacementSampler
 
     if name not in SAMPLERS:
-        raise ValueError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
+        raise InputError(f"unknown sampler '{name}'; choose from {list(SAMPLERS)}")
     if name == "learned":
         sampler = PlacementSampler.load(models_dir or MODELS_DIR, cem=_planner_cem(),
                                         threads=threads or PLANNER_THREADS)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from regrasp_tamp.placement.data import GROUND, SOURCES, PlacementDataset
+from regrasp_tamp.placement.data import GROUND, SOURCES, DatasetError, PlacementDataset
 from regrasp_tamp.placement.geometry import cloud_centre, resample, translation, yaw_matrix
 
 
@@ -50,7 +50,7 @@ class BatchMaker:
         self.dataset = dataset
         self.pairs = [k for k in dataset.pairs if dataset.manifest["pairs"][k]["counts"]["stable"] > 0]
         if not self.pairs:
-            raise ValueError(f"{dataset.root}: no pair has a stable pose")
+            raise DatasetError(f"{dataset.root}: no pair has a stable pose")
         self._resting: dict[str, np.ndarray] = {}
 
     def resting_rotations(self, name: str) -> np.ndarray:

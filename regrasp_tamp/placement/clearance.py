@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import torch
 
+from regrasp_tamp.errors import CloudError
+
 OUTLIER_MARGIN_M = 0.05  # points this far outside the 1-99 % box of the cloud's xy are stray
 MAX_CELLS = 2048 * 2048
 
@@ -41,7 +43,7 @@ class SupportHeightmap:
         self.shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
         if self.shape[0] * self.shape[1] > MAX_CELLS:
             span = (support_points[:, :2].max(dim=0).values - support_points[:, :2].min(dim=0).values).tolist()
-            raise ValueError(f"support cloud: spans {span[0]:.3g} x {span[1]:.3g} units, a heightmap of "
+            raise CloudError(f"support cloud: spans {span[0]:.3g} x {span[1]:.3g} units, a heightmap of "
                              f"{cell_m} m cells would need {self.shape[0]} x {self.shape[1]} cells: are the "
                              f"points in metres?")
         flat = torch.full((self.shape[0] * self.shape[1],), -torch.inf, dtype=support_points.dtype)

@@ -22,6 +22,13 @@ from pathlib import Path
 
 import numpy as np
 
+from regrasp_tamp.errors import InputError
+
+
+class DatasetError(InputError):
+    """A dataset folder, manifest or shard that cannot be read, naming the file."""
+
+
 FORMAT_VERSION = 1
 GROUND = "ground"
 REASONS = ("stable", "penetration", "fell_off", "floating", "slid", "toppled", "support_moved", "not_settled")
@@ -72,16 +79,16 @@ class PairData:
         try:
             with np.load(path) as f:
                 if int(f["version"]) != FORMAT_VERSION:
-                    raise ValueError(f"{path}: shard format {int(f['version'])}, this code reads {FORMAT_VERSION}")
+                    raise DatasetError(f"{path}: shard format {int(f['version'])}, this code reads {FORMAT_VERSION}")
                 data = PairData(str(f["object_name"]), str(f["support_name"]), f["X_SO"].astype(np.float64),
                                 f["stable"], f["reason"], f["source"], f["contacts"], f["contact_offsets"])
         except (OSError, EOFError, KeyError, zipfile.BadZipFile) as err:
-            raise ValueError(f"{path}: unreadable shard ({type(err).__name__}: {err}); `regrasp datagen` with the "
-                             f"same --out re-makes shards that fail their check") from None
+            raise DatasetError(f"{path}: unreadable shard ({type(err).__name__}: {err}); `regrasp datagen` with the "
+                               f"same --out re-makes shards that fail their check") from None
         n = len(data.stable)
         if not (data.X_SO.shape == (n, 4, 4) and len(data.reason) == len(data.source) == n
                 and len(data.contact_offsets) == n + 1 and data.contact_offsets[-1] == len(data.contacts)):
-            raise ValueError(f"{path}: inconsistent shard (its arrays disagree on the number of poses)")
+            raise DatasetError(f"{path}: inconsistent shard (its arrays disagree on the number of poses)")
         return data
 
 
@@ -101,14 +108,14 @@ def read_manifest(root: Path) -> dict:
     missing, truncated or not a manifest."""
     path = Path(root) / "manifest.json"
     if not path.is_file():
-        raise ValueError(f"{root}: not a placement dataset (no manifest.json)")
+        raise DatasetError(f"{root}: not a placement dataset (no manifest.json)")
     rebuild = f"rebuild it from the shards with `regrasp datagen --rebuild-manifest {root} --split SPLIT`"
     try:
         manifest = json.loads(path.read_text())
     except json.JSONDecodeError as err:
-        raise ValueError(f"{path}: truncated or not JSON ({err.msg} at line {err.lineno}); {rebuild}") from None
+        raise DatasetError(f"{path}: truncated or not JSON ({err.msg} at line {err.lineno}); {rebuild}") from None
     if not isinstance(manifest, dict) or not {"version", "split", "seed", "pairs"} <= manifest.keys():
-        raise ValueError(f"{path}: not a dataset manifest (needs version, split, seed and pairs); {rebuild}")
+        raise DatasetError(f"{path}: not a dataset manifest (needs version, split, seed and pairs); {rebuild}")
     return manifest
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from regrasp_tamp.errors import CloudError, InputError
 from regrasp_tamp.placement.cem import CEMConfig, cem_refine
 from regrasp_tamp.placement.clearance import ClearanceConfig, SupportHeightmap
 from regrasp_tamp.placement.geometry import axis_angle_to_matrix, cloud_centre, resample, transform_points, translation
@@ -41,19 +42,19 @@ class PlacementSamples:
 
 
 def check_cloud(points, what: str, min_points: int) -> np.ndarray:
-    """An (N, 3) finite float array with at least `min_points` points, or a ValueError saying why."""
+    """An (N, 3) finite float array with at least `min_points` points, or a CloudError saying why."""
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
-        raise ValueError(f"{what}: expected an (N, 3) array, got shape {points.shape}")
+        raise CloudError(f"{what}: expected an (N, 3) array, got shape {points.shape}")
     if len(points) < min_points:
-        raise ValueError(f"{what}: has {len(points)} points, needs at least {min_points}")
+        raise CloudError(f"{what}: has {len(points)} points, needs at least {min_points}")
     bad = ~np.isfinite(points).all(axis=1)
     if bad.any():
-        raise ValueError(f"{what}: {int(bad.sum())} of {len(points)} points are NaN or infinite")
+        raise CloudError(f"{what}: {int(bad.sum())} of {len(points)} points are NaN or infinite")
     lo, hi = np.percentile(points, [1, 99], axis=0)  # a stray point does not make a cloud wide
     extent = float((hi - lo).max())
     if extent > MAX_CLOUD_EXTENT_M:
-        raise ValueError(f"{what}: spans {extent:.3g} units across, implausible for a tabletop object in metres "
+        raise CloudError(f"{what}: spans {extent:.3g} units across, implausible for a tabletop object in metres "
                          f"(at most {MAX_CLOUD_EXTENT_M} m): are the points in millimetres?")
     return points
 
@@ -65,15 +66,15 @@ def check_clouds(object_points, support_points) -> tuple[np.ndarray, np.ndarray]
 
 
 def check_poses(poses) -> np.ndarray:
-    """A (K, 4, 4) finite float array of rigid transforms, or a ValueError saying why."""
+    """A (K, 4, 4) finite float array of rigid transforms, or an InputError saying why."""
     poses = np.asarray(poses, dtype=np.float64)
     if poses.ndim != 3 or poses.shape[1:] != (4, 4) or len(poses) == 0:
-        raise ValueError(f"poses: expected a non-empty (K, 4, 4) array, got shape {poses.shape}")
+        raise InputError(f"poses: expected a non-empty (K, 4, 4) array, got shape {poses.shape}")
     if not np.isfinite(poses).all():
-        raise ValueError("poses: some are NaN or infinite")
+        raise InputError("poses: some are NaN or infinite")
     R = poses[:, :3, :3]
     if not np.allclose(R @ R.transpose(0, 2, 1), np.eye(3), atol=1e-5) or not np.allclose(poses[:, 3], [0, 0, 0, 1]):
-        raise ValueError("poses: not all are rigid transforms")
+        raise InputError("poses: not all are rigid transforms")
     return poses
 
 
@@ -114,7 +115,7 @@ class PlacementSampler:
         self.clearance = clearance or ClearanceConfig()
         self.threads = threads
         if not 1 <= input_turns <= len(INPUT_TURNS):
-            raise ValueError(f"input_turns must be in [1, {len(INPUT_TURNS)}], got {input_turns}")
+            raise InputError(f"input_turns must be in [1, {len(INPUT_TURNS)}], got {input_turns}")
         self.input_turns = input_turns
 
     @classmethod
@@ -160,7 +161,7 @@ class PlacementSampler:
                 seed: int) -> PlacementSamples:
         obj, sup = check_clouds(object_points, support_points)
         if num_samples < 1:
-            raise ValueError(f"num_samples must be positive, got {num_samples}")
+            raise InputError(f"num_samples must be positive, got {num_samples}")
         rng = np.random.default_rng(seed)
         generator = torch.Generator().manual_seed(seed)
         timings = {}

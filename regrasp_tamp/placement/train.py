@@ -5,6 +5,8 @@
 A run stops after `--steps` optimiser steps or `--minutes` of wall time, whichever comes first;
 it checkpoints every `--checkpoint-every` steps beside the output (NAME.ckpt) and resumes from it.
 The output holds the weights and the network config; NAME.md is its model card.
+`torchrun --nproc-per-node N -m regrasp_tamp.cli train ...` trains data-parallel on N processes
+(`torch.distributed`, DDP; see `train` and docs/scale.md); one process is the default.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from regrasp_tamp.errors import InputError
 from regrasp_tamp.placement.batches import Augmentation, BatchMaker
 from regrasp_tamp.placement.data import PlacementDataset
 from regrasp_tamp.placement.networks import (
@@ -53,7 +56,7 @@ def classifier_loss_weights(losses: str) -> dict:
         return weights
     keep = set(losses.split("+"))
     if not keep <= set(weights) or "stable" not in keep:
-        raise ValueError(f"unknown loss terms '{losses}': combine stable, contact, offset, variance with +")
+        raise InputError(f"unknown loss terms '{losses}': combine stable, contact, offset, variance with +")
     return {k: (w if k in keep else 0.0) for k, w in weights.items()}
 
 
@@ -66,7 +69,7 @@ def build(kind: str, config: dict | None = None):
         return ProposalNet(ProposalConfig(**_tuples(config or {})))
     if kind == "classifier":
         return StabilityClassifier(ClassifierConfig(**_tuples(config or {})))
-    raise ValueError(f"unknown model kind '{kind}' (use proposal or classifier)")
+    raise InputError(f"unknown model kind '{kind}' (use proposal or classifier)")
 
 
 def _tuples(config: dict) -> dict:
@@ -89,17 +92,69 @@ def load_model(path: str | Path):
     return model, blob
 
 
-def _step(kind: str, model, batches: BatchMaker, tc: TrainConfig) -> dict[str, float]:
+def _step(kind: str, model, batches: BatchMaker, tc: TrainConfig, net=None) -> dict[str, float]:
+    """One batch's losses; `net` (default `model`) is what runs the forward pass (DDP's wrapper)."""
+    net = net or model
     if kind == "proposal":
         c = model.config
         obj, sup, truth, pts = batches.generator_batch(tc.batch, c.num_points)
         noise = torch.randn(tc.batch, tc.proposals, c.noise_dim)
-        loss = matching_loss(model(obj, sup, noise), truth, pts)
+        loss = matching_loss(net(obj, sup, noise), truth, pts)
         return {"total": loss}
     c = model.config
     xyz, mask, stable, contact, target, group = batches.classifier_batch(
         tc.batch, c.num_object_points, c.num_support_points, mined_fraction=tc.mined_fraction)
-    return classifier_loss(model(xyz, mask), stable, contact, xyz, target, group, c.loss_weights)
+    return classifier_loss(net(xyz, mask), stable, contact, xyz, target, group, c.loss_weights)
+
+
+@dataclass(frozen=True)
+class Processes:
+    """This training process among its data-parallel peers: torchrun's RANK and WORLD_SIZE (one
+    process, rank 0 of 1, without them)."""
+
+    rank: int = 0
+    world_size: int = 1
+
+    @staticmethod
+    def from_environment() -> Processes:
+        import os
+
+        try:
+            rank, world = int(os.environ.get("RANK", "0")), int(os.environ.get("WORLD_SIZE", "1"))
+        except ValueError:
+            raise InputError(f"RANK={os.environ.get('RANK')!r} WORLD_SIZE={os.environ.get('WORLD_SIZE')!r}: "
+                             f"expected integers (as torchrun sets them)") from None
+        if not (world >= 1 and 0 <= rank < world):
+            raise InputError(f"RANK={rank} WORLD_SIZE={world}: need 0 <= RANK < WORLD_SIZE")
+        return Processes(rank, world)
+
+    @property
+    def distributed(self) -> bool:
+        return self.world_size > 1
+
+    def batch_seed(self, seed: int, step: int) -> int:
+        """The batch maker's seed from `step` on: `seed + step` for one process (as ever), else a
+        seed of (seed, step, rank), so that every rank draws its own batches."""
+        if not self.distributed:
+            return seed + step
+        return int(np.random.SeedSequence([seed, step, self.rank]).generate_state(1)[0])
+
+    def all_mean(self, values: dict[str, float]) -> dict[str, float]:
+        """`values` averaged over the ranks (as they are for one process)."""
+        if not self.distributed:
+            return values
+        keys = sorted(values)
+        t = torch.tensor([values[k] for k in keys], dtype=torch.float64)
+        torch.distributed.all_reduce(t)
+        return {k: float(v) / self.world_size for k, v in zip(keys, t.tolist())}
+
+    def any(self, flag: bool) -> bool:
+        """Whether `flag` is true on any rank (every rank stops at the same step)."""
+        if not self.distributed:
+            return flag
+        t = torch.tensor([int(flag)])
+        torch.distributed.all_reduce(t, op=torch.distributed.ReduceOp.MAX)
+        return bool(t.item())
 
 
 @torch.no_grad()
@@ -132,38 +187,70 @@ def evaluate(kind: str, model, dataset: PlacementDataset, batches: int = 20, bat
 
 def train(kind: str, data: str | Path, out: str | Path, config: TrainConfig = TrainConfig(),
           model_config: dict | None = None, test_data: str | Path | None = None) -> dict:
-    """Train (or resume) one network; write the weights, a checkpoint and the model card."""
+    """Train (or resume) one network; write the weights, a checkpoint and the model card.
+
+    Under `torchrun --nproc-per-node N` (RANK and WORLD_SIZE set) the N processes train one
+    network data-parallel with `torch.distributed` (DistributedDataParallel, the gloo backend: the
+    networks train on the CPU): each rank draws its own `config.batch` samples per step (so a
+    step sees N x batch), the gradients are averaged, rank 0 writes the checkpoint, the weights
+    and the card. The same seed and world size give the same weights; a checkpoint resumes only
+    at the world size that wrote it."""
+    procs = Processes.from_environment()
+    owns_group = procs.distributed and not torch.distributed.is_initialized()
+    if owns_group:
+        torch.distributed.init_process_group("gloo", rank=procs.rank, world_size=procs.world_size)
+    try:
+        return _train(kind, data, out, config, model_config, test_data, procs)
+    finally:
+        if owns_group:
+            torch.distributed.destroy_process_group()
+
+
+def _train(kind: str, data: str | Path, out: str | Path, config: TrainConfig, model_config: dict | None,
+           test_data: str | Path | None, procs: Processes) -> dict:
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    lead = procs.rank == 0
+    if lead:
+        out.parent.mkdir(parents=True, exist_ok=True)
     ckpt_path, card_path = _paths(out)
-    torch.manual_seed(config.seed)
+    torch.manual_seed(config.seed)  # the same initial weights on every rank
     torch.set_num_threads(config.threads)
     dataset = PlacementDataset(data)
     if config.init:
         model, blob = load_model(config.init)
         if blob["kind"] != kind:
-            raise ValueError(f"--init {config.init} holds a {blob['kind']} network, not a {kind} one")
+            raise InputError(f"--init {config.init} holds a {blob['kind']} network, not a {kind} one")
         if model_config:
-            raise ValueError("--init takes the network config from its weights; do not change it")
+            raise InputError("--init takes the network config from its weights; do not change it")
         model.train()
     else:
         model = build(kind, model_config)
+    net = model
+    if procs.distributed:
+        from torch.nn.parallel import DistributedDataParallel
+
+        net = DistributedDataParallel(model)  # broadcasts rank 0's weights, averages gradients
+        torch.manual_seed(int(np.random.SeedSequence([config.seed, procs.rank]).generate_state(1)[0]))
     optimiser = torch.optim.Adam(model.parameters(), lr=config.learning_rate)
     scheduler = torch.optim.lr_scheduler.StepLR(optimiser, config.lr_decay_every, gamma=config.lr_decay)
     state = {"step": 0, "wall_s": 0.0, "history": []}
     if ckpt_path.exists():
         blob = torch.load(ckpt_path, map_location="cpu", weights_only=False)
+        if blob.get("world_size", 1) != procs.world_size:
+            raise InputError(f"{ckpt_path} was written by {blob.get('world_size', 1)} training process(es), not "
+                             f"{procs.world_size}: resume with that many, or train into another --out")
         model.load_state_dict(blob["state_dict"])
         optimiser.load_state_dict(blob["optimiser"])
         scheduler.load_state_dict(blob["scheduler"])
         state = blob["state"]
-        torch.set_rng_state(blob["torch_rng"])
-    batches = BatchMaker(dataset, seed=config.seed + state["step"])
+        torch.set_rng_state(blob.get("torch_rng_ranks", [blob["torch_rng"]])[procs.rank])
+    batches = BatchMaker(dataset, seed=procs.batch_seed(config.seed, state["step"]))
     model.train()
     start, running = time.time(), []
-    bar = tqdm(total=config.steps, initial=state["step"], desc=f"train {kind}", unit="step")
-    while state["step"] < config.steps and state["wall_s"] + time.time() - start < config.minutes * 60:
-        losses = _step(kind, model, batches, config)
+    bar = tqdm(total=config.steps, initial=state["step"], desc=f"train {kind}", unit="step", disable=not lead)
+    while state["step"] < config.steps and not procs.any(
+            state["wall_s"] + time.time() - start >= config.minutes * 60):
+        losses = _step(kind, model, batches, config, net)
         optimiser.zero_grad()
         losses["total"].backward()
         optimiser.step()
@@ -172,33 +259,46 @@ def train(kind: str, data: str | Path, out: str | Path, config: TrainConfig = Tr
         running.append({k: float(v.detach()) for k, v in losses.items()})
         bar.update()
         if state["step"] % config.checkpoint_every == 0 or state["step"] >= config.steps:
-            mean = {k: round(float(np.mean([r[k] for r in running])), 6) for k in running[0]}
+            mean = procs.all_mean({k: float(np.mean([r[k] for r in running])) for k in running[0]})
+            mean = {k: round(v, 6) for k, v in mean.items()}
             state["history"].append({"step": state["step"], **mean})
             bar.set_postfix(loss=mean["total"])
             running = []
             batches.refresh(PlacementDataset(data))  # pairs written since by a datagen run beside us
             wall = state["wall_s"] + time.time() - start
-            torch.save({"state_dict": model.state_dict(), "optimiser": optimiser.state_dict(),
-                        "scheduler": scheduler.state_dict(), "torch_rng": torch.get_rng_state(),
-                        "state": {**state, "wall_s": wall}}, ckpt_path.with_suffix(".ckpt.tmp"))
-            ckpt_path.with_suffix(".ckpt.tmp").replace(ckpt_path)
+            rng_states = [torch.get_rng_state()]
+            if procs.distributed:
+                rng_states = [None] * procs.world_size
+                torch.distributed.all_gather_object(rng_states, torch.get_rng_state())
+            if lead:
+                torch.save({"state_dict": model.state_dict(), "optimiser": optimiser.state_dict(),
+                            "scheduler": scheduler.state_dict(), "torch_rng": rng_states[0],
+                            "torch_rng_ranks": rng_states, "world_size": procs.world_size,
+                            "state": {**state, "wall_s": wall}}, ckpt_path.with_suffix(".ckpt.tmp"))
+                ckpt_path.with_suffix(".ckpt.tmp").replace(ckpt_path)
     bar.close()
     state["wall_s"] += time.time() - start
-    metrics = {}
-    if test_data:
-        test = PlacementDataset(test_data)
-        metrics = evaluate(kind, model, test)
-        if kind == "classifier" and "mined_from" in test.manifest:  # a `regrasp mine` folder
-            mined = evaluate(kind, model, test, mined_fraction=1.0)
-            metrics.update({f"{k}_mined": v for k, v in mined.items()})
-    info = {"kind": kind, "steps": state["step"], "wall_time_s": round(state["wall_s"], 1),
-            "train_config": asdict(config), "train_data": str(data), "test_data": str(test_data),
-            "train_pairs": len(batches.pairs), "mined_from": dataset.manifest.get("mined_from"),
-            "train_samples_seen": state["step"] * config.batch,
-            "parameters": sum(p.numel() for p in model.parameters()), "metrics": metrics,
-            "final_train_loss": state["history"][-1] if state["history"] else None}
-    save_model(model, kind, out, {"info": info})
-    card_path.write_text(_model_card(info, asdict(model.config)))
+    info = None
+    if lead:
+        metrics = {}
+        if test_data:
+            test = PlacementDataset(test_data)
+            metrics = evaluate(kind, model, test)
+            if kind == "classifier" and "mined_from" in test.manifest:  # a `regrasp mine` folder
+                mined = evaluate(kind, model, test, mined_fraction=1.0)
+                metrics.update({f"{k}_mined": v for k, v in mined.items()})
+        info = {"kind": kind, "steps": state["step"], "wall_time_s": round(state["wall_s"], 1),
+                "train_config": asdict(config), "train_data": str(data), "test_data": str(test_data),
+                "train_pairs": len(batches.pairs), "mined_from": dataset.manifest.get("mined_from"),
+                "world_size": procs.world_size, "train_samples_seen": state["step"] * config.batch * procs.world_size,
+                "parameters": sum(p.numel() for p in model.parameters()), "metrics": metrics,
+                "final_train_loss": state["history"][-1] if state["history"] else None}
+        save_model(model, kind, out, {"info": info})
+        card_path.write_text(_model_card(info, asdict(model.config)))
+    if procs.distributed:
+        shared = [info]
+        torch.distributed.broadcast_object_list(shared, src=0)
+        info = shared[0]
     return info
 
 
@@ -215,6 +315,16 @@ def _options(tc: dict) -> str:
         (f" --mined-fraction {tc['mined_fraction']}" if tc['mined_fraction'] else "")
 
 
+def _ranks(info: dict) -> str:
+    world = info.get("world_size", 1)
+    return f" x {world} data-parallel processes" if world > 1 else ""
+
+
+def _launcher(info: dict) -> str:
+    world = info.get("world_size", 1)
+    return f"torchrun --nproc-per-node {world} -m regrasp_tamp.cli" if world > 1 else "regrasp"
+
+
 def _model_card(info: dict, model_config: dict) -> str:
     return f"""# Model card: {info['kind']} network of the learned placement sampler
 
@@ -227,13 +337,15 @@ def _model_card(info: dict, model_config: dict) -> str:
   so far), generated by `regrasp datagen --split train` (PyBullet-labelled; see docs/dataset.md){_mined(info)}
 - Started from: {info['train_config']['init'] or 'random initialisation'}; share of mined hard poses per \
 classifier batch: {info['train_config']['mined_fraction']}
-- Optimiser steps: {info['steps']} x batch {info['train_config']['batch']} = {info['train_samples_seen']} samples
-- Wall time: {info['wall_time_s'] / 60:.1f} min on this 2-core CPU ({info['train_config']['threads']} thread)
+- Optimiser steps: {info['steps']} x batch {info['train_config']['batch']}{_ranks(info)} = \
+{info['train_samples_seen']} samples
+- Wall time: {info['wall_time_s'] / 60:.1f} min on this 2-core CPU ({info['train_config']['threads']} thread\
+{' per process' if info.get('world_size', 1) > 1 else ''})
 - Held-out metrics on `{info['test_data']}` (test split instances never seen in training):
   `{json.dumps(info['metrics'])}`
 - Final training loss: `{json.dumps(info['final_train_loss'])}`
-- Reproduce: `regrasp train {info['kind']} --data {info['train_data']} --test-data {info['test_data']} --steps \
-{info['train_config']['steps']} --minutes {info['train_config']['minutes']}{_options(info['train_config'])}` \
+- Reproduce: `{_launcher(info)} train {info['kind']} --data {info['train_data']} --test-data {info['test_data']} \
+--steps {info['train_config']['steps']} --minutes {info['train_config']['minutes']}{_options(info['train_config'])}` \
 (seed {info['train_config']['seed']})
 
 Network config:

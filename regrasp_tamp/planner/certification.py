@@ -1,11 +1,14 @@
 """Placements certified in physics on the planner's object models.
 
 Every placement the search builds an edge to is first checked with the dataset's PyBullet protocol
-on the scene's models (`certified`: moved to where physics brings it to rest, or dropped); the
-verdicts are shared by the nodes where the same two bodies meet in the same poses. A candidate
+on the planner's object models, the estimates with `knowledge="perceived"` (`certified`: moved to
+where physics brings it to rest, or dropped); the verdicts are shared by the nodes where the same
+two bodies meet in the same poses. A candidate
 plan's placements may also have to hold in Drake, the engine plans are executed in
 (`holds_in_drake`, `PlannerConfig.drake_check_plans`), and a plan's picks of what it placed are
-aimed where Drake brings it to rest (`aimed_pick`).
+aimed where Drake brings it to rest (`aimed_pick`). With `CertificationConfig.enabled` false there
+is no physics in the planner at all (the paper's setting: the sampler's classifier is the only
+judge of stability): placements are taken as sampled, no tilts, no aimed picks, no Drake checks.
 """
 
 from __future__ import annotations
@@ -55,6 +58,8 @@ class PhysicsCertification:
         3 cm / 30 deg: the rest pose, not the proposal, is where a later pick will find it.)
         `ahead`: the placement the caller will likely ask about next, checked meanwhile in the
         physics worker (`physics.worker.in_worker`)."""
+        if not self.config.enabled:
+            return placement
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         if key not in self._rest_poses:
             with self.timer.time("placement_check"):
@@ -87,7 +92,7 @@ class PhysicsCertification:
         +-x_W, while one that passes costs all four drops: the search asks for the first two as it
         builds an edge, and `realise` for the rest only for a candidate plan's placements.)"""
         tilt = self.config.recovery_tilt_deg
-        if tilt <= 0.0:
+        if tilt <= 0.0 or not self.config.enabled:
             return True
         obj, support_asset, X_WS, key = self._keyed_frame(node, placement)
         axes = range(len(TILT_AXES) if all_tilts else EAGER_TILTS)
@@ -119,6 +124,8 @@ class PhysicsCertification:
         placement that made child `child_id` from `parent`: the protocol passes there too and the
         object comes to rest within `drake_agreement` of the planned pose (~0.5 s a check, so only
         for a candidate plan's edges; kept per child)."""
+        if not self.config.enabled:
+            return True
         if child_id not in self._drake_verdicts:
             with self.timer.time("placement_check"):
                 obj, support_asset, X_WS = self.oracle_frame(parent, placement)
@@ -137,7 +144,7 @@ class PhysicsCertification:
         that is not predicted: a support tipped over or moving, or an object that falls off. (Both
         bodies sink into what they rest on, ~1 mm each with the library's compliance: the certified
         poses are PyBullet's.)"""
-        trials = self._let_go_trials(poses, name, support)
+        trials = self._let_go_trials(poses, name, support) if self.config.enabled else None
         if trials is None:
             return None
         X_WS_rest = self._table_frame()
@@ -155,7 +162,7 @@ class PhysicsCertification:
     def drake_rests_ahead(self, aims: list[tuple[dict[str, np.ndarray], str, str]]) -> None:
         """Start the trials of `drake_rest_pose` for each (arrangement, object, support) of `aims` in
         the physics worker (`physics.worker.in_worker`), to be taken up when asked for."""
-        for poses, name, support in aims:
+        for poses, name, support in aims if self.config.enabled else ():
             for key, args in self._let_go_trials(poses, name, support) or ():
                 if key not in self._drake_rests and key not in self._drake_ahead:
                     pending = in_worker("drake_rest_pose", *args)

@@ -3,7 +3,8 @@
 `PlannerConfig.from_yaml(path)` / `from_dict` build one from nested mappings (the CLI's `--config
 FILE`); `PlannerConfig.with_overrides(["turnover.faces=8"])` changes fields by dotted name (the
 CLI's `--planner SECTION.FIELD=VALUE`), each value parsed as YAML and checked against the field's
-type. Every section checks its values' ranges when it is made (a ValueError naming the field).
+type. Every section checks its values' ranges when it is made (a `ConfigError`, also a ValueError,
+naming the field).
 """
 
 from __future__ import annotations
@@ -17,14 +18,20 @@ from pathlib import Path
 
 import yaml
 
+from regrasp_tamp.errors import InputError
 from regrasp_tamp.scene import load_yaml, yaml_problem
+from regrasp_tamp.world.estimate import SHAPES, EstimateConfig
+
+
+class ConfigError(InputError):
+    """A planner setting that cannot be used, naming the file, the field or the option."""
 
 
 def _require(section: str, **checks: tuple[bool, str]) -> None:
-    """Raise a ValueError naming the first field whose check fails: checks = {field: (ok, what it must be)}."""
+    """Raise a ConfigError naming the first field whose check fails: checks = {field: (ok, what it must be)}."""
     for name, (ok, must) in checks.items():
         if not ok:
-            raise ValueError(f"planner config: {section}.{name} must be {must}")
+            raise ConfigError(f"planner config: {section}.{name} must be {must}")
 
 
 def _count(value, least: int = 0) -> bool:
@@ -57,6 +64,7 @@ class PlacementQueryConfig:
     threshold: float = 0.65  # the fine-tuned classifier scores the teaser's leaning spoon 0.65-0.8
     per_support: int = 12  # certified placements (children) per mover and support
     distinct: int = 12  # sampler placements kept per query before the yaw turns
+    # table spots as (x, y) in the robot's base frame B; those off the table are dropped (`Scene.table_spots_W`)
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (`views`)
@@ -71,6 +79,22 @@ class PlacementQueryConfig:
                      "a non-empty list of finite [x, y] pairs"),
                  table_yaws=(_count(self.table_yaws, 1), "an integer >= 1"),
                  resting_views=(_count(self.resting_views), "an integer >= 0"))
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """The perceived world model (`knowledge="perceived"`, `world.perceive_scene`)."""
+
+    shape: str = "clusters"  # `world.EstimateConfig.shape`: a few convex parts (a spoon's handle stays thin
+    # enough to grasp; the hull fills it out towards the bowl) or "hull"
+    max_parts: int = 6  # clusters: at most this many convex parts
+
+    def __post_init__(self):
+        _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
+                 max_parts=(_count(self.max_parts, 1), "an integer >= 1"))
+
+    def estimate_config(self) -> EstimateConfig:
+        return EstimateConfig(shape=self.shape, max_parts=self.max_parts)
 
 
 @dataclass(frozen=True)
@@ -101,7 +125,8 @@ class GraspConfig:
 
 @dataclass(frozen=True)
 class CertificationConfig:
-    enabled: bool = True  # physics-check each placement before its edge is built (`certified`)
+    enabled: bool = True  # physics in the planner: each placement checked before its edge is built (`certified`),
+    # tilts, aimed picks; false: none (the paper's setting, the sampler's classifier the only judge)
     max_settle_shift_m: float = 0.05  # a placement that settles farther than this in physics is dropped
     recovery_tilt_deg: float = 3.0  # a placement must come back from this tilt (`BulletOracle.recovers`); 0: off
     drake_check_plans: bool = False  # a candidate plan's placements must also hold in Drake's physics (slow)
@@ -161,23 +186,24 @@ class PlannerConfig:
     turnover: TurnOverConfig = field(default_factory=TurnOverConfig)
     goals: SupportGoalConfig = field(default_factory=SupportGoalConfig)
     motion: MotionStepConfig = field(default_factory=MotionStepConfig)
+    world: WorldConfig = field(default_factory=WorldConfig)
 
     @staticmethod
     def from_yaml(path: str | Path) -> PlannerConfig:
-        """From a YAML file of {section: {field: value}}; a ValueError naming the file and the field."""
+        """From a YAML file of {section: {field: value}}; a ConfigError naming the file and the field."""
         path = Path(path)
         try:
             data = load_yaml(path.read_text())
         except OSError as err:
-            raise ValueError(f"{path}: cannot read the planner config ({err.strerror})") from None
+            raise ConfigError(f"{path}: cannot read the planner config ({err.strerror})") from None
         except yaml.YAMLError as err:
-            raise ValueError(f"{path}: not valid YAML ({yaml_problem(err)})") from None
+            raise ConfigError(f"{path}: not valid YAML ({yaml_problem(err)})") from None
         if data is not None and not isinstance(data, dict):
-            raise ValueError(f"{path}: expected a mapping of sections, e.g. 'search: {{max_depth: 2}}'")
+            raise ConfigError(f"{path}: expected a mapping of sections, e.g. 'search: {{max_depth: 2}}'")
         try:
             return PlannerConfig.from_dict(data or {})
         except ValueError as err:
-            raise ValueError(f"{path}: {err}") from None
+            raise ConfigError(f"{path}: {err}") from None
 
     @staticmethod
     def from_dict(data: dict) -> PlannerConfig:
@@ -185,7 +211,7 @@ class PlannerConfig:
         out = PlannerConfig()
         for section, values in (data or {}).items():
             if not isinstance(values, dict):
-                raise ValueError(f"planner config: section '{section}' must be a mapping of fields")
+                raise ConfigError(f"planner config: section '{section}' must be a mapping of fields")
             for name, value in values.items():
                 out = out._with(section, name, value, f"{section}.{name}")
         return out
@@ -197,7 +223,7 @@ class PlannerConfig:
             key, sep, text = item.partition("=")
             section, _, name = key.partition(".")
             if not sep:
-                raise ValueError(f"planner option {item!r}: expected SECTION.FIELD=VALUE")
+                raise ConfigError(f"planner option {item!r}: expected SECTION.FIELD=VALUE")
             out = out._with(section, name, yaml.safe_load(text), item)
         return out
 
@@ -205,7 +231,7 @@ class PlannerConfig:
         """This config with `section.name` set to `value`, checked against the field's type."""
         sub = getattr(self, section) if section in _SECTIONS else None
         if sub is None or name not in {f.name for f in dataclasses.fields(sub)}:
-            raise ValueError(f"planner option {item!r}: unknown field; one of {_field_names()}")
+            raise ConfigError(f"planner option {item!r}: unknown field; one of {_field_names()}")
         value = _typed(value, typing.get_type_hints(type(sub))[name], item)
         return replace(self, **{section: replace(sub, **{name: value})})
 
@@ -221,7 +247,7 @@ def _field_names() -> list[str]:
 
 
 def _typed(value, hint, item: str):
-    """`value` (parsed YAML) as a value of the type `hint`, or a ValueError naming `item`."""
+    """`value` (parsed YAML) as a value of the type `hint`, or a ConfigError naming `item`."""
     options = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
     if value is None and type(None) in options:
         return None
@@ -237,8 +263,8 @@ def _typed(value, hint, item: str):
             return value
     names = " or ".join("None" if k is type(None) else getattr(typing.get_origin(k) or k, "__name__", str(k))
                         for k in options)
-    raise ValueError(f"planner option {item!r}: must be of type {names}")
+    raise ConfigError(f"planner option {item!r}: must be of type {names}")
 
 
 __all__ = ["CertificationConfig", "GraspConfig", "MotionStepConfig", "PlacementQueryConfig", "PlannerConfig",
-           "SearchConfig", "SupportGoalConfig", "TurnOverConfig"]
+           "SearchConfig", "SupportGoalConfig", "TurnOverConfig", "WorldConfig"]

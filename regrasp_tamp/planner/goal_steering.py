@@ -42,10 +42,9 @@ def seed_poses(model: ObjectModel, orientations_W: list[np.ndarray], support_clo
     """X_WO of the object (its model) in each of `orientations_W` (R_WO), turned about z_W by `yaws`
     angles, its centre of mass over a `grid` x `grid` lattice on the support cloud's xy extent,
     dropped from 5 cm above the support's top until it touches (`contact.settle` against `others`
-    and the table; `others` by model name); only those that come to rest above the table (on the
+    and the table; `others`: (model, X_WO) pairs); only those that come to rest above the table (on the
     support). Collisions with anything else are left to the checks every placement gets."""
-    asset = model
-    vertices_O = np.asarray(asset.mesh.vertices)
+    vertices_O = np.asarray(model.mesh.vertices)
     lo, hi = support_cloud_W[:, :2].min(axis=0), support_cloud_W[:, :2].max(axis=0)
     top = float(support_cloud_W[:, 2].max())
     spots = (np.arange(grid) + 0.5) / grid
@@ -53,9 +52,9 @@ def seed_poses(model: ObjectModel, orientations_W: list[np.ndarray], support_clo
     for R_WO in orientations_W:
         X_R = np.eye(4)
         X_R[:3, :3] = R_WO
-        for X_turned in yaw_turns(X_R, asset.p_OScm, yaws):
+        for X_turned in yaw_turns(X_R, model.p_OScm, yaws):
             R = X_turned[:3, :3]
-            p_cm = R @ asset.p_OScm
+            p_cm = R @ model.p_OScm
             drop_z = top + 0.05 - float((vertices_O @ R.T)[:, 2].min())
             for fx in spots:
                 for fy in spots:
@@ -63,7 +62,7 @@ def seed_poses(model: ObjectModel, orientations_W: list[np.ndarray], support_clo
                     X[:2, 3] = lo + (hi - lo) * [fx, fy] - p_cm[:2]
                     X[2, 3] = drop_z
                     drops.append(X)
-    settled = settle_all(model.name, drops, others, table_z, max_shift_m=top + 0.06 - table_z)
+    settled = settle_all(model, drops, others, table_z, max_shift_m=top + 0.06 - table_z)
     return [X for X in settled
             if X is not None and (vertices_O @ X[:3, :3].T + X[:3, 3])[:, 2].min() > table_z + 0.005]
 
@@ -160,7 +159,7 @@ class GoalSteering:
             return []
         with self.timer.time("nodes"):
             seeds = seed_poses(self.models[mover], orientations_W, cloud,
-                               [(self.models[support.name].name, node.poses[support.name])],
+                               [(self.models[support.name], node.poses[support.name])],
                                self.table_z, goal_config.seed_yaws, goal_config.seed_grid)
         seeds = self._screened(node, mover, grasp, [Placement(mover, support, X, 1.0) for X in seeds], placing)
         judged = self.placements.refined(mover, X_now, support, cloud, [p.X_WO for p in seeds])

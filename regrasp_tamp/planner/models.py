@@ -1,7 +1,8 @@
 """The interfaces the planner is written against: a placement sampler (`Sampler`) and an object model.
 
-Any object with these attributes will do: `regrasp_tamp.placement`'s samplers are
-`Sampler`s, the asset library's `Asset`s are `ObjectModel`s.
+Any object with these attributes will do: `regrasp_tamp.placement`'s samplers are `Sampler`s; the
+asset library's `Asset`s (`knowledge="models"`) and the perceived world model's `EstimatedModel`s
+(`knowledge="perceived"`) are `ObjectModel`s (`regrasp_tamp.object_model`).
 """
 
 from __future__ import annotations
@@ -9,10 +10,8 @@ from __future__ import annotations
 from typing import Protocol
 
 import numpy as np
-import trimesh
 
-from regrasp_tamp.assets.library import get_asset
-from regrasp_tamp.scene import Scene
+from regrasp_tamp.object_model import ObjectModel
 
 
 class Samples(Protocol):
@@ -30,18 +29,4 @@ class Sampler(Protocol):
                threshold: float, seed: int) -> Samples: ...
 
 
-class ObjectModel(Protocol):
-    """An object's shape in its frame O, as the planner uses it."""
-
-    name: str
-    mesh: trimesh.Trimesh  # in O
-    p_OScm: np.ndarray  # centre of mass in O
-    extents_m: np.ndarray  # the mesh's axis-aligned extents in O
-
-
-def library_models(scene: Scene) -> dict[str, ObjectModel]:
-    """The scene's objects' models from the asset library, by object name."""
-    return {o.name: get_asset(o.asset) for o in scene.objects}
-
-
-__all__ = ["ObjectModel", "Sampler", "Samples", "library_models"]
+__all__ = ["ObjectModel", "Sampler", "Samples"]

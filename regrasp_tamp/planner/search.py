@@ -74,13 +74,13 @@ class RegraspSearch:
         poses = {name: X for name, X in observed.items() if held is None or name != held.name}
         self.graph.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
                             {name: TABLE for name in poses})
-        self.world = world = CollisionWorld(scene)
+        self.world = world = CollisionWorld(scene, models)
         self.checker = checker = OperationChecker(
             world, config=OperationConfig(table_clearance_at_object_m=config.grasps.table_clearance_m))
         motion = MotionSteps(world, checker, timer, config.motion.time_limit_s)
         queries = config.placements
         self.placements = PlacementStream(sampler, clouds_W, observed, timer, queries.num_samples, queries.threshold,
-                                          seed)
+                                          seed, scene.X_WB)
         grasps = GraspStream(clouds_W, observed, timer, models, config.grasps.source)
         self.frames = GraspFrames(config.grasps, grasps, models, checker)
         self.picks = Picks(config.grasps, self.frames, world, checker, timer, deadline, self._target_extra_grasps)
@@ -131,7 +131,7 @@ class RegraspSearch:
             if node.supports.get(name) == mover or name in self.unusable["support"]:
                 continue
             yield Support(name), self.placements.cloud_at(name, X)
-        spots = free_table_spots(others, self.radius, np.array(self.config.placements.table_spots_xy))
+        spots = free_table_spots(others, self.radius, self.scene.table_spots_W(self.config.placements.table_spots_xy))
         for k, xy in enumerate(spots):
             yield Support.table(k), xy
 
@@ -142,7 +142,7 @@ class RegraspSearch:
         if not support.is_table:
             return distinct_placements(self.placements.placements(mover, X_view, support, cloud_or_xy),
                                        queries.distinct)
-        centre = np.asarray(queries.table_spots_xy[0], float)
+        centre = self.scene.table_spots_W(queries.table_spots_xy)[0]
         patch = table_patch(centre, float(self.scene.X_WT[2, 3]))
         out = []
         proposed = self.placements.placements(mover, X_view, Support.table(), patch)
@@ -199,8 +199,7 @@ class RegraspSearch:
                 return
             if not self.picks.graspable_at(node, mover, ranked.X_WO):
                 continue
-            placement = self.certification.certified(node, ranked, ahead=ahead) \
-                if self.config.certification.enabled else ranked
+            placement = self.certification.certified(node, ranked, ahead=ahead)
             if placement is None:
                 continue
             taken += 1
@@ -278,12 +277,12 @@ class RegraspSearch:
             out = []
             for placement in sampled:
                 X0 = placement.X_WO
-                others = [(self.models[n].name, X) for n, X in node.poses.items() if n != mover
+                others = [(self.models[n], X) for n, X in node.poses.items() if n != mover
                           and np.linalg.norm(X[:2, 3] - X0[:2, 3]) < r_mover + self.radius[n]]
                 turns = yaw_turns(X0, model.p_OScm, self.config.placements.table_yaws if placement.support.is_table
                                   else 1)
                 out += [Placement(mover, placement.support, X, placement.score)
-                        for X in settle_all(model.name, turns, others, table_z) if X is not None]
+                        for X in settle_all(model, turns, others, table_z) if X is not None]
         grasps = self.constraining_grasps(node, mover)
         if not grasps or not out:
             return out

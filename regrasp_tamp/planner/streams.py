@@ -68,11 +68,16 @@ class PlacementKey:
 
 class PlacementStream:
     """Stable placements of an object on a support (another object at its pose, or a table patch),
-    proposed by `sampler` from the partial clouds, best score first."""
+    proposed by `sampler` from the partial clouds, best score first. The sampler sees the clouds in
+    the robot's base frame B (`X_WB`; W itself when the robot stands at the origin): the learned
+    samplers are not equivariant to turns about z, and so a layout turned in W gets the same proposals."""
 
     def __init__(self, sampler: Sampler, clouds_W: dict[str, np.ndarray], observed_X_WO: dict[str, np.ndarray],
-                 timer: StageTimer, num_samples: int = 32, threshold: float = 0.8, seed: int = 0):
+                 timer: StageTimer, num_samples: int = 32, threshold: float = 0.8, seed: int = 0,
+                 X_WB: np.ndarray | None = None):
         self.sampler, self.clouds_W, self.observed = sampler, clouds_W, observed_X_WO
+        identity = X_WB is None or np.array_equal(X_WB, np.eye(4))
+        self.X_WB, self.X_BW = (None, None) if identity else (np.asarray(X_WB, float), np.linalg.inv(X_WB))
         self.timer, self.num_samples, self.threshold, self.seed = timer, num_samples, threshold, seed
         self._cache: dict[PlacementKey, list[Placement]] = {}
         self.calls = 0
@@ -90,11 +95,12 @@ class PlacementStream:
         if key not in self._cache:
             with self.timer.time("placement_sampling"):
                 object_cloud = self.cloud_at(object_name, X_WO_now)
-                out = self.sampler.sample(object_cloud, support_cloud_W, num_samples=self.num_samples,
-                                          threshold=self.threshold, seed=self.seed + self.calls)
+                out = self.sampler.sample(self._in_B(object_cloud), self._in_B(support_cloud_W),
+                                          num_samples=self.num_samples, threshold=self.threshold,
+                                          seed=self.seed + self.calls)
             self.calls += 1
             self._cache[key] = [Placement(object_name, support, T @ X_WO_now, float(s))
-                                for T, s in zip(out.poses, out.scores)]
+                                for T, s in zip(self._to_W(out.poses), out.scores)]
         return self._cache[key]
 
     def refined(self, object_name: str, X_WO_now: np.ndarray, support: Support, support_cloud_W: np.ndarray,
@@ -106,11 +112,21 @@ class PlacementStream:
             return []
         with self.timer.time("placement_sampling"):
             X_now_inv = np.linalg.inv(X_WO_now)
-            out = self.sampler.refine(self.cloud_at(object_name, X_WO_now), support_cloud_W,
-                                      np.array([X @ X_now_inv for X in candidates_X_WO]),
-                                      threshold=-np.inf, seed=self.seed + self.calls)
+            poses = np.array([X @ X_now_inv for X in candidates_X_WO])
+            if self.X_WB is not None:
+                poses = self.X_BW @ poses @ self.X_WB
+            out = self.sampler.refine(self._in_B(self.cloud_at(object_name, X_WO_now)), self._in_B(support_cloud_W),
+                                      poses, threshold=-np.inf, seed=self.seed + self.calls)
         self.calls += 1
-        return [Placement(object_name, support, T @ X_WO_now, float(s)) for T, s in zip(out.poses, out.scores)]
+        return [Placement(object_name, support, T @ X_WO_now, float(s))
+                for T, s in zip(self._to_W(out.poses), out.scores)]
+
+    def _in_B(self, points_W: np.ndarray) -> np.ndarray:
+        return points_W if self.X_WB is None else points_W @ self.X_BW[:3, :3].T + self.X_BW[:3, 3]
+
+    def _to_W(self, poses_B: np.ndarray) -> np.ndarray:
+        """Transforms of the object as observed, from B to W (T_W = X_WB T_B X_BW)."""
+        return poses_B if self.X_WB is None else self.X_WB @ np.asarray(poses_B) @ self.X_BW
 
 
 class GraspStream:

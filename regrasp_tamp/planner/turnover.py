@@ -101,6 +101,7 @@ class TurnOverSteering:
                  world: CollisionWorld, checker: OperationChecker, timer: StageTimer):
         self.config, self.turn = config, config.turnover
         self.target, self.target_grasp, self.table_z = scene.target_object, scene.target_grasp, float(scene.X_WT[2, 3])
+        self.table_spots_W = scene.table_spots_W(config.placements.table_spots_xy)  # follow X_WB, on the table
         self.graph, self.models, self.radius, self.observed = graph, models, radius, observed
         self.frames, self.picks, self.world, self.checker, self.timer = frames, picks, world, checker, timer
         self._turn_graphs: dict[str, TurnGraph] = {}
@@ -128,7 +129,7 @@ class TurnOverSteering:
         if name not in self._turn_graphs:
             root = self.graph.root
             others = {n: X for n, X in root.poses.items() if n != name}
-            spots = free_table_spots(others, self.radius, np.array(self.config.placements.table_spots_xy))
+            spots = free_table_spots(others, self.radius, self.table_spots_W)
             xy = spots[0] if spots else self.observed[name][:2, 3]
             X_WP = np.eye(4)
             X_WP[:3, 3] = [xy[0], xy[1], self.table_z]

@@ -14,6 +14,8 @@ import numpy as np
 import open3d as o3d
 from scipy import ndimage
 
+from regrasp_tamp.errors import CloudError
+
 NUM_POINTS = 1024
 
 
@@ -120,26 +122,40 @@ def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None) -> tuple
 
 
 def check_point_cloud(points: np.ndarray, what: str = "point cloud", min_points: int = 1) -> np.ndarray:
-    """Return `points` as a float (N, 3) array or raise ValueError saying what is wrong."""
+    """Return `points` as a float (N, 3) array or raise a CloudError saying what is wrong."""
     points = np.asarray(points, dtype=float)
     if points.ndim != 2 or points.shape[1] != 3:
-        raise ValueError(f"{what}: expected an (N, 3) array, got shape {points.shape}")
+        raise CloudError(f"{what}: expected an (N, 3) array, got shape {points.shape}")
     if len(points) < min_points:
-        raise ValueError(f"{what}: has {len(points)} points, needs at least {min_points}")
+        raise CloudError(f"{what}: has {len(points)} points, needs at least {min_points}")
     if not np.all(np.isfinite(points)):
-        raise ValueError(f"{what}: contains {int((~np.isfinite(points)).any(axis=1).sum())} NaN or infinite points")
+        raise CloudError(f"{what}: contains {int((~np.isfinite(points)).any(axis=1).sum())} NaN or infinite points")
     return points
 
 
 def load_point_cloud(path: str | Path) -> np.ndarray:
-    """Read a real sensor's cloud (.ply, .pcd via open3d; .npy as an (N, 3) array), in metres."""
+    """Read a real sensor's cloud (.ply, .pcd, .xyz via open3d; .npy as an (N, 3) array), in metres;
+    a CloudError naming the file where it is missing, unreadable, empty or not (N, 3) numbers."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"{path}: point cloud file not found")
-    if path.suffix == ".npy":
-        points = np.load(path)
-    elif path.suffix in (".ply", ".pcd", ".xyz"):
-        points = np.asarray(o3d.io.read_point_cloud(str(path)).points)
+        raise CloudError(f"{path}: point cloud file not found" if not path.exists() else f"{path}: not a file")
+    suffix = path.suffix.lower()
+    if suffix == ".npy":
+        try:
+            points = np.load(path, allow_pickle=False)
+        except (OSError, ValueError, EOFError) as err:
+            raise CloudError(f"{path}: unreadable .npy file ({str(err).splitlines()[0]})") from None
+        if not isinstance(points, np.ndarray) or not np.issubdtype(points.dtype, np.number):
+            raise CloudError(f"{path}: holds {getattr(points, 'dtype', type(points).__name__)} values, not numbers")
+    elif suffix in (".ply", ".pcd", ".xyz"):
+        with path.open("rb") as f:
+            magic = f.read(3)
+        if suffix == ".ply" and magic != b"ply":
+            raise CloudError(f"{path}: not a PLY file (it does not start with 'ply')")
+        with o3d.utility.VerbosityContextManager(o3d.utility.VerbosityLevel.Error):
+            points = np.asarray(o3d.io.read_point_cloud(str(path)).points)
+        if len(points) == 0:
+            raise CloudError(f"{path}: no points read (an empty or unreadable {suffix} file)")
     else:
-        raise ValueError(f"{path}: unsupported point cloud format '{path.suffix}' (use .ply, .pcd, .xyz or .npy)")
+        raise CloudError(f"{path}: unsupported point cloud format '{path.suffix}' (use .ply, .pcd, .xyz or .npy)")
     return check_point_cloud(points, str(path))

@@ -16,13 +16,15 @@ from regrasp_tamp.plan import Plan
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.robot import ARM_JOINTS
 from regrasp_tamp.sim.station import GRIPPER_JOINTS, StationConfig, build_station
-from regrasp_tamp.sim.visualization import record_step_labels
+from regrasp_tamp.sim.visualization import frame_workspace, record_step_labels
 
 FRAME_DT_S = 1.0 / 30.0
 
 
 def record_plan(plan: Plan, scene: Scene, meshcat: Meshcat, speedup: float = 1.0) -> float:
-    """Record the plan's motions into meshcat's animation; returns its duration in seconds."""
+    """Record the plan's motions into meshcat's animation, the camera framed on the workspace
+    (`frame_workspace`); returns its duration in seconds."""
+    frame_workspace(meshcat, scene)
     station = build_station(scene, StationConfig(time_step=0.0, cameras=False), meshcat=meshcat)
     plant, diagram = station.plant, station.diagram
     context = diagram.CreateDefaultContext()

@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,10 +30,14 @@ from pydrake.multibody.plant import ApplyMultibodyPlantConfig, MultibodyPlantCon
 from pydrake.planning import RobotDiagram, RobotDiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
-from regrasp_tamp.assets.library import UnknownAssetError, asset_package_uri, get_asset
+from regrasp_tamp.assets.library import UnknownAssetError, asset_package_uri
+from regrasp_tamp.assets.table import table_package_uri
+from regrasp_tamp.assets.user import scene_asset
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, MAX_GRASP_WIDTH_M, X_OG_from_grasp
+from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import CACHE_PACKAGE, SDF_DIR, SDF_PACKAGE, cache_dir
-from regrasp_tamp.scene import Camera, Scene, SceneError, default_cameras
+from regrasp_tamp.scene import Camera, Scene, SceneError
+from regrasp_tamp.sim.resting import check_resting, settled_scene
 from regrasp_tamp.sim.robot import ARM_JOINTS, JOINT_POSITION_LIMIT_RAD, ur5_model
 
 ARM = "ur5"
@@ -89,8 +94,10 @@ def _pose_yaml(X: np.ndarray) -> str:
             f"rotation: !Rpy {{deg: [{rpy[0]:.9f}, {rpy[1]:.9f}, {rpy[2]:.9f}]}}}}")
 
 
-def scene_directives(scene: Scene, gripper_opening_m: float) -> str:
-    """The scene as Drake model directives (YAML)."""
+def scene_directives(scene: Scene, gripper_opening_m: float,
+                     models: Mapping[str, ObjectModel] | None = None) -> str:
+    """The scene as Drake model directives (YAML); each object's SDF from `models[name]` if given,
+    else from its library asset."""
     robot = ur5_model()
     rel = robot.urdf_path.relative_to(cache_dir())
     held = scene.held_object
@@ -105,12 +112,12 @@ def scene_directives(scene: Scene, gripper_opening_m: float) -> str:
         f"- add_model: {{name: {GRIPPER}, file: 'package://{SDF_PACKAGE}/gripper.sdf', "
         f"default_joint_positions: {{{fingers}}}}}",
         f"- add_weld: {{parent: {ARM}::tool0, child: {GRIPPER}::gripper_base}}",
-        f"- add_model: {{name: {TABLE_MODEL}, file: 'package://{SDF_PACKAGE}/table.sdf'}}",
+        f"- add_model: {{name: {TABLE_MODEL}, file: '{table_package_uri(scene.table_size_m)}'}}",
         f"- add_weld: {{parent: world, child: {TABLE_MODEL}::table_top, X_PC: {_pose_yaml(scene.X_WT)}}}",
     ]
     for i, obj in enumerate(scene.objects):
         try:
-            asset = get_asset(obj.asset)
+            asset = models[obj.name] if models is not None else scene_asset(obj)
         except UnknownAssetError as err:
             raise SceneError(f"{scene.source}: objects[{i}].asset: {err}") from None
         line = f"- add_model: {{name: {obj.name}, file: '{asset_package_uri(asset)}'"
@@ -135,12 +142,18 @@ def _add_camera(builder, scene_graph, spec: Camera) -> RgbdSensor:
     return sensor
 
 
-def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Meshcat | None = None) -> Station:
+def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Meshcat | None = None,
+                  models: Mapping[str, ObjectModel] | None = None) -> Station:
     """Build the station diagram for `scene` and check the scene against its geometry.
 
-    With `meshcat`, a MeshcatVisualizer (illustration geometry) is part of the diagram.
+    With `meshcat`, a MeshcatVisualizer (illustration geometry) is part of the diagram. `models`: the
+    objects' models by scene name, for a planner's view of the scene (`scene.objects[i].asset` then
+    names the model's body; estimated shapes may overlap, so the objects are not checked for
+    interpenetration: the scene itself is checked when it is built for the cameras). Default: the
+    library assets the scene names.
     """
     config = config or StationConfig()
+    scene = settled_scene(scene)  # objects marked `settle: true` where they come to rest (sim/resting.py)
     held = scene.held_object
     if held is not None and held.grasp.width > GRIPPER_MAX_OPENING_M:
         raise SceneError(f"{scene.source}: objects.{held.name}.grasp: contact points {held.grasp.width * 1000:.1f} mm "
@@ -154,7 +167,7 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
         if abs(q) > JOINT_POSITION_LIMIT_RAD:
             raise SceneError(f"{scene.source}: robot.q0: {joint} at {q:.3f} rad is outside the UR5's joint limits "
                              f"(+-{JOINT_POSITION_LIMIT_RAD:.3f} rad)")
-    directives = scene_directives(scene, config.gripper_opening_m)
+    directives = scene_directives(scene, config.gripper_opening_m, models)
     robot_builder = RobotDiagramBuilder(time_step=config.time_step)
     plant, scene_graph, parser = robot_builder.plant(), robot_builder.scene_graph(), robot_builder.parser()
     ApplyMultibodyPlantConfig(MultibodyPlantConfig(
@@ -179,13 +192,15 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
     cameras, specs = {}, ()
     if config.cameras:
         scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(RenderEngineVtkParams()))
-        specs = scene.cameras or default_cameras()
+        specs = scene.camera_specs()
         cameras = {spec.name: _add_camera(robot_builder.builder(), scene_graph, spec) for spec in specs}
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(robot_builder.builder(), scene_graph, meshcat,
                                        MeshcatVisualizerParams(role=Role.kIllustration, prefix="station"))
     station = Station(scene, robot_builder.Build(), arm, gripper, objects, cameras, specs)
-    _check_no_interpenetration(station)
+    if models is None:
+        _check_no_interpenetration(station)
+        check_resting(station)  # none floats above, or tips off, what is under it
     return station
 
 

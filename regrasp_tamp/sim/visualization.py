@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import colorsys
-import sys
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -15,16 +15,51 @@ DEFAULT_PORT = 7000
 # camera looks along +y_W with x_W to the right); the panel's own frame L has it facing +x_L.
 X_WL = np.array([[0.0, 1.0, 0.0, 0.35], [-1.0, 0.0, 0.0, 0.5], [0.0, 0.0, 1.0, 0.7], [0.0, 0.0, 0.0, 1.0]])
 LABEL_HEIGHT_M = 0.12
+# The view `frame_workspace` sets, in the table frame T for the default 1.4 m x 1.0 m table (scaled
+# with the workspace): the camera in front of the table (-y_T) and above it, looking at a point
+# above the table's centre, so that the table and the arm fill an 800 x 600 view (docs/cli.md).
+p_TC_VIEW = np.array([0.0, -1.0, 0.8])  # camera position
+p_TA_VIEW = np.array([0.0, 0.05, 0.2])  # the point it looks at (A)
+VIEW_TABLE_M = (1.4, 1.0)  # the workspace extent these two are for
+
+_log = logging.getLogger(__name__)
 
 
 def start_meshcat(port: int | None = DEFAULT_PORT) -> Meshcat:
-    """A Drake MeshCat server on localhost; prints its URL. With `port` taken, the next free one is used."""
+    """A Drake MeshCat server on localhost (Drake logs its URL). With `port` taken, the next free one is used."""
     try:
         meshcat = Meshcat(MeshcatParams(port=port)) if port is not None else Meshcat()
     except RuntimeError:
         meshcat = Meshcat()
-    print(f"MeshCat is listening at {meshcat.web_url()}", file=sys.stderr, flush=True)
+    _log.debug("MeshCat is listening at %s", meshcat.web_url())
     return meshcat
+
+
+def workspace_view(X_WT: np.ndarray, table_size_m=VIEW_TABLE_M, X_WB: np.ndarray | None = None) -> tuple:
+    """(p_WC, p_WA): a camera position C and the point A it looks at, in W, framing the table top
+    (frame T at X_WT, `table_size_m` along x_T and y_T) and the robot base B (at X_WB): the view
+    `p_TC_VIEW`, `p_TA_VIEW` centred on the box around both in T, its distance scaled with the box."""
+    X_WT = np.asarray(X_WT, dtype=float)
+    sx, sy = (float(v) for v in table_size_m)
+    corners_T = np.array([[x, y] for x in (-sx / 2, sx / 2) for y in (-sy / 2, sy / 2)])
+    points_T = corners_T
+    if X_WB is not None:
+        p_TB = np.linalg.inv(X_WT) @ np.append(np.asarray(X_WB, dtype=float)[:3, 3], 1.0)
+        points_T = np.vstack([corners_T, p_TB[:2]])
+    lo, hi = points_T.min(axis=0), points_T.max(axis=0)
+    scale = max((hi[0] - lo[0]) / VIEW_TABLE_M[0], (hi[1] - lo[1]) / VIEW_TABLE_M[1])
+    centre_T = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0])
+    p_TC = centre_T + scale * p_TC_VIEW
+    p_TA = centre_T + np.array([scale * p_TA_VIEW[0], scale * p_TA_VIEW[1], p_TA_VIEW[2]])
+    to_W = lambda p_T: X_WT[:3, :3] @ p_T + X_WT[:3, 3]  # noqa: E731
+    return to_W(p_TC), to_W(p_TA)
+
+
+def frame_workspace(meshcat: Meshcat, scene) -> None:
+    """Point MeshCat's camera at the scene's workspace (`workspace_view` of its table and robot base),
+    for the live view and for any HTML exported after."""
+    p_WC, p_WA = workspace_view(scene.X_WT, getattr(scene, "table_size_m", VIEW_TABLE_M), scene.X_WB)
+    meshcat.SetCameraPose(p_WC, p_WA)
 
 
 def object_colour(index: int) -> Rgba:

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from regrasp_tamp.errors import InputError
 
-class PerceptionError(ValueError):
+
+class PerceptionError(InputError):
     """The cameras' view of an object cannot support an estimate; the message names the object and the cause."""
 
 

@@ -25,6 +25,7 @@ shape and every geometric step (collision, settling, placement, grasps) do not d
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -38,6 +39,7 @@ from regrasp_tamp.assets.shapes import Part
 from regrasp_tamp.world.errors import PerceptionError
 
 SHAPES = ("hull", "clusters")
+PERCEIVED_COLOUR = (0.45, 0.75, 0.45)  # estimated shapes are drawn in one colour
 
 
 @dataclass(frozen=True)
@@ -80,13 +82,16 @@ class EstimateConfig:
 
 @dataclass(frozen=True, eq=False)
 class EstimatedModel:
-    """An object's model from its cloud, with the attributes of an asset that the planner and physics read.
+    """An object's model from its cloud: an `ObjectModel`, as the planner and physics read it.
 
     Everything is in O (module doc) except `X_WO`, the pose of O in W when the cloud was taken. The mass
     properties are those of the union of the parts at uniform density (overlaps counted once);
-    each part carries that density.
+    each part carries that density. `name` is the model's (its body's in a station, and its cache
+    folder's): the object's name and a hash of the cloud and the shape method, so that estimates of
+    the same object from different views never share a cache entry.
     """
 
+    object_name: str  # the scene object it was estimated for
     name: str
     parts: tuple[Part, ...] = field(repr=False)
     mesh: trimesh.Trimesh = field(repr=False)  # all parts concatenated (parts may overlap)
@@ -99,6 +104,14 @@ class EstimatedModel:
     support_z: float | None  # height in W of the surface it rests on; None when held
     volume_m3: float
     method: str  # the `EstimateConfig.shape` that built it
+
+    @property
+    def colour(self) -> tuple[float, float, float]:
+        return PERCEIVED_COLOUR
+
+    @property
+    def cache_folder(self) -> str:
+        return f"perceived/{self.name}"
 
 
 def _fail(name: str, cause: str) -> PerceptionError:
@@ -264,8 +277,10 @@ def estimate_model(name: str, points_W: np.ndarray, support_z: float | None,
     X_WO[:3, 3] = p_WO
     mesh = trimesh.util.concatenate(meshes)
     lo_O, hi_O = mesh.bounds
+    key = hashlib.sha1(points_O.tobytes() + config.shape.encode() + np.float64(support_z or np.nan).tobytes())
     return EstimatedModel(
-        name=name, parts=tuple(Part(m, density) for m in meshes), mesh=mesh, mass_kg=config.prior_mass_kg,
+        object_name=name, name=f"{name}_{key.hexdigest()[:12]}", parts=tuple(Part(m, density) for m in meshes),
+        mesh=mesh, mass_kg=config.prior_mass_kg,
         p_OScm=np.asarray(solid.center_mass, dtype=float), I_SScm_O=np.asarray(solid.moment_inertia, dtype=float),
         extents_m=tuple(float(e) for e in hi_O - lo_O), X_WO=X_WO, points_O=points_O,
         support_z=None if support_z is None else float(support_z), volume_m3=volume, method=config.shape)

@@ -46,13 +46,11 @@ def support_height(points_W: np.ndarray, others_W: Mapping[str, np.ndarray], tab
     return height
 
 
-def estimate_scene(clouds_W: Mapping[str, np.ndarray], held: Collection[str] = (), table_z: float = TABLE_Z,
-                   config: EstimateConfig | None = None) -> dict[str, EstimatedModel]:
-    """Each object's `EstimatedModel` from its cloud in W, by name; objects in `held` are not completed.
-
-    Raises one `PerceptionError` naming every object that could not be estimated, with each cause.
-    """
-    models, failures = {}, []
+def estimate_objects(clouds_W: Mapping[str, np.ndarray], held: Collection[str] = (), table_z: float = TABLE_Z,
+                     config: EstimateConfig | None = None) -> tuple[dict[str, EstimatedModel], dict[str, str]]:
+    """Each object's `EstimatedModel` from its cloud in W, by name, and the objects that could not be
+    estimated, with why (the `PerceptionError`'s message); objects in `held` are not completed."""
+    models, failures = {}, {}
     for name, points in clouds_W.items():
         try:
             support_z = None
@@ -62,10 +60,20 @@ def estimate_scene(clouds_W: Mapping[str, np.ndarray], held: Collection[str] = (
                 support_z = support_height(points, others, table_z) if valid else table_z
             models[name] = estimate_model(name, points, support_z, config)
         except PerceptionError as err:
-            failures.append(str(err))
+            failures[name] = str(err)
+    return models, failures
+
+
+def estimate_scene(clouds_W: Mapping[str, np.ndarray], held: Collection[str] = (), table_z: float = TABLE_Z,
+                   config: EstimateConfig | None = None) -> dict[str, EstimatedModel]:
+    """Each object's `EstimatedModel` from its cloud in W, by name; objects in `held` are not completed.
+
+    Raises one `PerceptionError` naming every object that could not be estimated, with each cause.
+    """
+    models, failures = estimate_objects(clouds_W, held, table_z, config)
     if failures:
-        raise PerceptionError("; ".join(failures))
+        raise PerceptionError("; ".join(failures.values()))
     return models
 
 
-__all__ = ["TABLE_Z", "estimate_scene", "support_height"]
+__all__ = ["TABLE_Z", "estimate_objects", "estimate_scene", "support_height"]
