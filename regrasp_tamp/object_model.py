@@ -11,10 +11,8 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-if TYPE_CHECKING:  # types only: the asset library itself imports this module
+if TYPE_CHECKING:
     import trimesh
-
-    from regrasp_tamp.assets.shapes import Part
 
 # Where the planner's models come from (`solve_regrasp(knowledge=...)`): estimated from the cameras'
 # clouds alone, or the library's true models
@@ -26,7 +24,7 @@ class ObjectModel(Protocol):
 
     name: str  # the model's body name in a station; unique to its shape (a library asset's name, or an
     # estimate's object name and content hash)
-    parts: tuple[Part, ...]  # convex parts in O: collision, settling and physics use these
+    parts: tuple  # `assets.shapes.Part`s (a convex mesh in O and its density): collision, settling, physics
     mass_kg: float
     p_OScm: np.ndarray  # centre of mass in O
     I_SScm_O: np.ndarray  # rotational inertia about the centre of mass, O axes

@@ -303,14 +303,14 @@ def test_grasps_from_the_model_reach_sides_the_cameras_do_not_see():
     its edge, needs such a grasp), and their fingers close on it."""
     from scipy.spatial import cKDTree
 
+    from regrasp_tamp.assets.user import true_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
-    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.planner.streams import GraspStream, StageTimer
     from regrasp_tamp.sim.perception import observe_scene
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_08.yaml")
     observed, clouds = observe_scene(scene)
-    models = library_models(scene)
+    models = true_models(scene)
     X_WO = observed["target"]
     seen_O = cKDTree((clouds["target"] - X_WO[:3, 3]) @ X_WO[:3, :3])
 

@@ -3,6 +3,7 @@ inertia, a disk cache by content hash), its bad input in one line, and a scene w
 in the library planned and executed."""
 
 import logging
+import types
 from pathlib import Path
 
 import numpy as np
@@ -10,8 +11,8 @@ import pytest
 import trimesh
 import yaml
 
-from regrasp_tamp.assets import library
-from regrasp_tamp.assets.user import cached_user_asset, scene_asset
+from regrasp_tamp.assets import library, user
+from regrasp_tamp.assets.user import scene_asset
 from regrasp_tamp.paths import REPO_ROOT
 from regrasp_tamp.scene import Scene, SceneError
 
@@ -23,11 +24,11 @@ MALLET_SCENE = REPO_ROOT / "examples" / "mallet.yaml"
 def fresh_cache(tmp_path, monkeypatch):
     """An empty disk cache and no user assets made in this process (both restored afterwards)."""
     monkeypatch.setenv("REGRASP_TAMP_CACHE", str(tmp_path / "cache"))
-    saved = dict(library._REGISTERED)
-    library._REGISTERED.clear()
+    saved = dict(user._MADE)
+    user._MADE.clear()
     yield tmp_path / "cache"
-    library._REGISTERED.clear()
-    library._REGISTERED.update(saved)
+    user._MADE.clear()
+    user._MADE.update(saved)
 
 
 def _scene_with(tmp_path: Path, entry: dict, name: str = "own.yaml") -> Scene:
@@ -69,7 +70,7 @@ def test_a_mesh_becomes_an_asset_with_its_mass_inertia_and_convex_parts(fresh_ca
     assert len(list(sdf.parent.glob("collision_*.obj"))) == len(asset.parts)
 
 
-def test_a_second_load_reads_the_cache_and_another_process_finds_the_asset_by_name(fresh_cache, monkeypatch):
+def test_a_second_load_reads_the_cache_and_the_physics_worker_gets_the_asset_whole(fresh_cache, monkeypatch):
     import coacd
 
     calls = []
@@ -78,14 +79,17 @@ def test_a_second_load_reads_the_cache_and_another_process_finds_the_asset_by_na
     scene = Scene.from_yaml(MALLET_SCENE)
     first = scene_asset(scene.object("mallet"))
     assert calls == [1]
-    library._REGISTERED.clear()  # as in a new process
+    user._MADE.clear()  # as in a new process
     again = scene_asset(Scene.from_yaml(MALLET_SCENE).object("mallet"))
     assert calls == [1], "the second load decomposed the mesh again"
     np.testing.assert_array_equal(again.p_OScm, first.p_OScm)
-    library._REGISTERED.clear()  # the physics worker knows the name alone
-    by_name = library.get_asset(first.name)
-    assert by_name.cache_folder == first.cache_folder and len(by_name.parts) == len(first.parts)
-    assert cached_user_asset("never_made_0000000000") is None
+    # The physics worker has only the library: a user object's asset goes to it whole, then by name.
+    from regrasp_tamp.physics.worker import _received, _Worker
+
+    sender = types.SimpleNamespace(models_sent=set())
+    assert _Worker.carried(sender, first) == ("model", first) and _received(("model", first)) is first
+    assert _Worker.carried(sender, first) == ("known", first.name) and _received(("known", first.name)) is first
+    assert _Worker.carried(sender, library.get_asset("mug_08")) == ("asset", "mug_08")
 
 
 def test_a_changed_setting_is_a_new_model(fresh_cache, tmp_path):

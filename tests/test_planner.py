@@ -196,7 +196,7 @@ def test_planner_settings_from_the_command_line(tmp_path, capsys):
 def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
     """At the start of a benchmark scene, the target's picks screened where it lies serve a small move
     on the table; a pose out of the arm's reach has no pick, and nothing is checked in full for it."""
-    from regrasp_tamp.assets.library import library_models
+    from regrasp_tamp.assets.user import true_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.plan import Placement, Support
     from regrasp_tamp.planner import PlannerConfig
@@ -206,7 +206,7 @@ def test_edges_check_picks_in_full_only_where_the_cheap_screens_pass():
 
     scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_15.yaml")
     observed, clouds = observe_scene(scene)
-    search = RegraspSearch(scene, HeuristicSampler(), library_models(scene), PlannerConfig(), 0,
+    search = RegraspSearch(scene, HeuristicSampler(), true_models(scene), PlannerConfig(), 0,
                            time.perf_counter() + 120, StageTimer(), clouds, observed)
     root = search.root
     target = scene.target_object
@@ -289,7 +289,7 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     the target grasp is a valid operation), the bridge grasps that pass their screen at one of them,
     offers the goals while their mug stands where it started, and counts the placements still
     needed in the best-first key. A scene steered over resting faces (bench_25) is left alone."""
-    from regrasp_tamp.assets.library import library_models
+    from regrasp_tamp.assets.user import true_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.plan import Node
@@ -303,7 +303,7 @@ def test_goals_on_supports_and_the_grasps_that_lead_to_them():
     def start(name):
         scene = Scene.from_yaml(BENCH_SCENES_DIR / f"{name}.yaml")
         observed, clouds = observe_scene(scene)
-        search = RegraspSearch(scene, sampler, library_models(scene), PlannerConfig(), 0, time.perf_counter() + 120,
+        search = RegraspSearch(scene, sampler, true_models(scene), PlannerConfig(), 0, time.perf_counter() + 120,
                                StageTimer(), clouds, observed)
         return search, search.root
 
@@ -343,7 +343,7 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
     learned generator does not propose there (it puts the spatula on the box's floor). Seeds, the
     spatula turned so that the target grasp comes from above and dropped onto the box at a lattice
     of spots and turns, judged by the sampler's classifier, hold goals; without them none is found."""
-    from regrasp_tamp.assets.library import library_models
+    from regrasp_tamp.assets.user import true_models
     from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig
@@ -357,7 +357,7 @@ def test_seeds_find_goals_on_a_support_where_the_sampler_proposes_none():
     observed, clouds = observe_scene(scene)
 
     def start(config):
-        search = RegraspSearch(scene, sampler, library_models(scene), config, 0, time.perf_counter() + 120,
+        search = RegraspSearch(scene, sampler, true_models(scene), config, 0, time.perf_counter() + 120,
                                StageTimer(), clouds, observed)
         return search, search.root
 

@@ -48,9 +48,9 @@ def test_without_a_grasp_for_the_side_there_is_no_turn_over():
 def _search(scene_path, sampler=None, config=None):
     import time
 
+    from regrasp_tamp.assets.user import true_models
     from regrasp_tamp.placement import HeuristicSampler
     from regrasp_tamp.planner import PlannerConfig
-    from regrasp_tamp.assets.library import library_models
     from regrasp_tamp.planner.search import RegraspSearch
     from regrasp_tamp.planner.streams import StageTimer
     from regrasp_tamp.scene import Scene
@@ -58,7 +58,7 @@ def _search(scene_path, sampler=None, config=None):
 
     scene = Scene.from_yaml(scene_path)
     observed, clouds = observe_scene(scene)
-    search = RegraspSearch(scene, sampler or HeuristicSampler(), library_models(scene), config or PlannerConfig(), 0,
+    search = RegraspSearch(scene, sampler or HeuristicSampler(), true_models(scene), config or PlannerConfig(), 0,
                            time.perf_counter() + 120, StageTimer(), clouds, observed)
     return scene, search, search.root
 

@@ -19,7 +19,6 @@ from regrasp_tamp.assets.shapes import OBJECT_SHAPES, SUPPORT_SHAPES, Part
 from regrasp_tamp.errors import InputError
 from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import CACHE_PACKAGE, cache_dir
-from regrasp_tamp.scene import Scene
 
 LIBRARY_SEED = 2021
 LIBRARY_VERSION = "assets-v1"
@@ -150,40 +149,13 @@ def asset_library() -> dict[str, Asset]:
     return {name: _asset(name) for name in _catalogue()}
 
 
-_REGISTERED: dict[str, Asset] = {}  # user objects' assets made in this process, by name
-
-
-def register_asset(asset: Asset) -> Asset:
-    """Make `get_asset(asset.name)` return `asset` in this process (user objects; see `assets.user`)."""
-    if asset.name in _catalogue():
-        raise ValueError(f"'{asset.name}' is the name of a library asset")
-    _REGISTERED[asset.name] = asset
-    return asset
-
-
 def get_asset(name: str) -> Asset:
-    """One asset by name, generated on first use (the whole library takes seconds); or a user object's
-    asset by its name (made in this process, or, in another one such as the physics worker, read back
-    from the disk cache that made it: `assets.user.cached_user_asset`)."""
-    if name in _REGISTERED:
-        return _REGISTERED[name]
+    """One library asset by name, generated on first use (the whole library takes seconds). A user's own
+    object is not in the library: `assets.user.scene_asset` makes its asset from the scene."""
     if name not in _catalogue():
-        from regrasp_tamp.assets.user import cached_user_asset
-
-        asset = cached_user_asset(name)
-        if asset is not None:
-            return register_asset(asset)
         raise UnknownAssetError(f"unknown asset '{name}' (the library has e.g. {', '.join(list(_catalogue())[:3])}, "
                                 "...; `regrasp assets` lists them all)")
     return _asset(name)
-
-
-def library_models(scene: Scene) -> dict[str, Asset]:
-    """The scene's objects' true models, by object name (`knowledge="models"`): the library asset each
-    names, or a user's own object's asset (`assets.user.scene_asset`)."""
-    from regrasp_tamp.assets.user import scene_asset
-
-    return {o.name: scene_asset(o) for o in scene.objects}
 
 
 def _write_atomic(path: Path, text: str) -> None:

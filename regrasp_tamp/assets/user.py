@@ -15,7 +15,7 @@ names, or, for an object given as `mesh:` / `sdf:` / `urdf:` (`scene.ObjectSourc
 The result is cached on disk by a hash of the files' bytes, the scale, mass, centre of mass and the
 coacd settings (`cache_dir()/user-v1/<name>-<hash>`): the model SDF that Drake and PyBullet load (via
 `library.asset_sdf`), the parts and `asset.json`. A second load reads the cache (milliseconds).
-Another process (the physics worker) finds the asset by name through `cached_user_asset`.
+The physics worker, which has only the library, receives a user asset whole (`physics.worker`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,6 @@ import dataclasses
 import hashlib
 import json
 import logging
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from regrasp_tamp.assets.library import _REGISTERED, Asset, _write_atomic, asset_sdf, get_asset, register_asset
+from regrasp_tamp.assets.library import Asset, _write_atomic, asset_sdf, get_asset
 from regrasp_tamp.assets.model_files import Geometry, load_mesh, read_link_model
 from regrasp_tamp.assets.shapes import Part
 from regrasp_tamp.paths import cache_dir
@@ -66,17 +65,20 @@ class CoacdSettings:
 COACD = CoacdSettings()
 
 
+_MADE: dict[str, Asset] = {}  # user objects' assets made in this process, by name (it hashes file and settings)
+
+
 def scene_asset(obj: SceneObject) -> Asset:
     """The model of a scene object: the library asset `obj.asset`, or its user asset (`obj.source`)."""
     if obj.source is None:
         return get_asset(obj.asset)
-    if obj.asset in _REGISTERED:
-        return _REGISTERED[obj.asset]
-    return register_asset(user_asset(obj.source, obj.asset))
+    if obj.asset not in _MADE:
+        _MADE[obj.asset] = user_asset(obj.source, obj.asset)
+    return _MADE[obj.asset]
 
 
-def scene_assets(scene) -> dict[str, Asset]:
-    """`scene_asset` of each object of `scene`, by object name."""
+def true_models(scene) -> dict[str, Asset]:
+    """The scene's objects' true models, by object name (`knowledge="models"`): `scene_asset` of each."""
     return {o.name: scene_asset(o) for o in scene.objects}
 
 
@@ -133,7 +135,6 @@ def user_asset(source: ObjectSource, name: str, settings: CoacdSettings = COACD)
     cached = _load(folder, name)
     if cached is not None:
         _log.debug("%s: %s read from the cache (%s)", source.context, name, folder)
-        _link_name(name, folder)
         return cached
     start = time.perf_counter()
     asset = _build(source, shape, name, folder, settings)
@@ -142,7 +143,6 @@ def user_asset(source: ObjectSource, name: str, settings: CoacdSettings = COACD)
             "I_SScm_O": asset.I_SScm_O.tolist(), "extents_m": list(asset.extents_m), "parts": len(asset.parts),
             "coacd": dataclasses.asdict(settings), "seconds": round(time.perf_counter() - start, 3)}
     _write_atomic(cache_dir() / folder / "asset.json", json.dumps(meta, indent=1))
-    _link_name(name, folder)
     _log.info("%s: %s decomposed into %d convex parts in %.1f s (cached in %s)", source.context, name,
               len(asset.parts), meta["seconds"], folder)
     return _load(folder, name)  # as read back, so every process works with the same numbers
@@ -237,8 +237,7 @@ def _convex_parts(mesh: trimesh.Trimesh, primitive: bool, source: ObjectSource,
 
 
 # ---------------------------------------------------------------------------------------------
-# The disk cache: `user-v1/<name>-<hash>/` holds the parts, the visual mesh, model.sdf and asset.json;
-# `user-v1/names/<name>` says which folder a name was made from (for other processes).
+# The disk cache: `user-v1/<name>-<hash>/` holds the parts, the visual mesh, model.sdf and asset.json.
 
 
 def _load(folder: str, name: str) -> Asset | None:
@@ -256,26 +255,4 @@ def _load(folder: str, name: str) -> Asset | None:
                  rgb=USER_COLOUR, folder=folder)
 
 
-def _names_dir() -> Path:
-    path = cache_dir() / USER_VERSION / "names"
-    path.mkdir(parents=True, exist_ok=True)
-    return path
-
-
-def _link_name(name: str, folder: str) -> None:
-    link = _names_dir() / name
-    if not link.is_file() or link.read_text() != folder:
-        tmp = link.with_name(f"{name}.{os.getpid()}.tmp")
-        tmp.write_text(folder)
-        tmp.replace(link)
-
-
-def cached_user_asset(name: str) -> Asset | None:
-    """A user object's asset by name, from the disk cache of the process that made it (None if none)."""
-    link = _names_dir() / name
-    if not link.is_file():
-        return None
-    return _load(link.read_text(), name)
-
-
-__all__ = ["COACD", "CoacdSettings", "cache_key", "cached_user_asset", "scene_asset", "scene_assets", "user_asset"]
+__all__ = ["COACD", "CoacdSettings", "cache_key", "true_models", "scene_asset", "user_asset"]

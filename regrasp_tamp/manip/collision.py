@@ -30,7 +30,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.tree import BodyIndex
 from pydrake.planning import BodyShapeDescription, SceneGraphCollisionChecker
 
-from regrasp_tamp.assets.library import library_models
+from regrasp_tamp.assets.user import true_models
 from regrasp_tamp.errors import InputError
 from regrasp_tamp.gripper import GRIPPER_MAX_OPENING_M, X_OG_from_grasp
 from regrasp_tamp.manip.dense import compute_sweep_radii, first_collision_certified
@@ -87,7 +87,7 @@ class CollisionWorld:
     """
 
     def __init__(self, scene: Scene, models: Mapping[str, ObjectModel] | None = None, *, padding_m: float = 0.0):
-        models = library_models(scene) if models is None else models
+        models = true_models(scene) if models is None else models
         station = build_station(scene, PLANNING_STATION_CONFIG, models=models)
         self.scene, self.models = scene, dict(models)
         self.arm, self.gripper, self.object_instances = station.arm, station.gripper, dict(station.objects)

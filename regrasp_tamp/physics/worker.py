@@ -61,10 +61,11 @@ class _Worker:
 
     def carried(self, model: ObjectModel | None) -> tuple[str, object] | None:
         """A model as a request carries it: a library asset by name (the worker has the library), any
-        other model (an estimate) whole the first time (pickling one takes ~50 ms), then by name."""
+        other model (a user's object, an estimate) whole the first time (pickling one takes ~50 ms), then
+        by name (a user object's or an estimate's name is unique to its shape)."""
         if model is None:
             return None
-        if isinstance(model, Asset):
+        if isinstance(model, Asset) and model.folder is None:
             return "asset", model.name
         if model.name in self.models_sent:
             return "known", model.name

@@ -24,7 +24,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from regrasp_tamp.assets.library import library_models
+from regrasp_tamp.assets.user import true_models
 from regrasp_tamp.gripper import grasps_match
 from regrasp_tamp.manip.operations import target_grasp_infeasibility
 from regrasp_tamp.object_model import KNOWLEDGE
@@ -105,7 +105,7 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
             for role in ("support", "moved"):
                 unusable[role].update(perceived.unusable)
         else:
-            models = library_models(scene)
+            models = true_models(scene)
     reason = target_grasp_infeasibility(view, models[scene.target_object])
     if reason:
         return result(False, reason=reason)

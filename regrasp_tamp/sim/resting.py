@@ -45,10 +45,9 @@ def _where(scene: Scene, name: str) -> str:
     return f"{scene.source}: objects[{index}] '{name}'"
 
 
-def check_resting(station) -> None:
-    """Raise a `SceneError` for the first resting object of `station.scene` that floats or tips (module doc)."""
-    from regrasp_tamp.sim.station import TABLE_MODEL
-
+def check_resting(station, table) -> None:
+    """Raise a `SceneError` for the first resting object of `station.scene` that floats or tips (module
+    doc); `table`: the table's model instance in the station's plant."""
     scene, plant = station.scene, station.plant
     resting = [o for o in scene.objects if o.X_WO is not None]
     if not resting:
@@ -57,7 +56,7 @@ def check_resting(station) -> None:
     plant_context = plant.GetMyContextFromRoot(context)
     query = plant.get_geometry_query_input_port().Eval(plant_context)
     owner = {}  # collision geometry id -> scene object name, or "the table"
-    for label, model in [("the table", plant.GetModelInstanceByName(TABLE_MODEL)),
+    for label, model in [("the table", table),
                          *((o.name, station.objects[o.name]) for o in resting)]:
         for body_index in plant.GetBodyIndices(model):
             for geometry in plant.GetCollisionGeometriesForBody(plant.get_body(body_index)):

@@ -200,7 +200,7 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
     station = Station(scene, robot_builder.Build(), arm, gripper, objects, cameras, specs)
     if models is None:
         _check_no_interpenetration(station)
-        check_resting(station)  # none floats above, or tips off, what is under it
+        check_resting(station, plant.GetModelInstanceByName(TABLE_MODEL))  # none floats or tips off its support
     return station
 
 
