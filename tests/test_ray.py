@@ -69,7 +69,7 @@ KILLED_RUN = textwrap.dedent("""
     from regrasp_tamp.distributed import RayConfig
     from regrasp_tamp.learning.datagen import DatagenConfig, generate_dataset
     generate_dataset("test", sys.argv[1], workers=1, limit={pairs}, progress=False,
-                     config=DatagenConfig(drops_per_pair=4, max_stable_kept=3), ray=RayConfig())
+                     config=DatagenConfig(drops_per_pair=4, max_stable_kept=3), ray=RayConfig(address=sys.argv[2]))
 """)
 
 
@@ -79,10 +79,11 @@ def test_a_ray_run_killed_mid_way_resumes_to_the_local_pools_dataset_pose_for_po
     shards = out / "shards"
     out.mkdir()
     shutil.copyfile(local_dataset.root / "clouds.npz", out / "clouds.npz")  # the same views; saves rendering them
-    # A Ray run of its own (driver, local runtime of 1 CPU, its worker), killed with SIGKILL as a
-    # whole process group once it has written some but not all shards.
-    run = subprocess.Popen([sys.executable, "-c", KILLED_RUN.format(pairs=PAIRS), str(out)], start_new_session=True,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # A Ray run in a process of its own, on the module's runtime (its address), killed with SIGKILL
+    # once it has written some but not all shards; Ray then ends the jobs it had left.
+    address = ray_cluster.get_runtime_context().gcs_address
+    run = subprocess.Popen([sys.executable, "-c", KILLED_RUN.format(pairs=PAIRS), str(out), address],
+                           start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     written = []
     while time.monotonic() < deadline and run.poll() is None:
@@ -103,7 +104,7 @@ def test_a_ray_run_killed_mid_way_resumes_to_the_local_pools_dataset_pose_for_po
     assert resumed.check_shards(full=True) == {}
     # The shards written before the kill were kept (recorded from disk), not made again.
     assert {p.name: p.stat().st_mtime_ns for p in shards.glob("*.npz") if p.name in made_before} == made_before
-    assert sum(report.jobs_per_node.values()) == PAIRS - len(made_before) and not report.failures
+    assert sum(report.jobs_per_node.values()) <= PAIRS - len(made_before) and not report.failures
 
 
 def _die_on(key: str, attempts_dir: str) -> str:

@@ -8,8 +8,9 @@ import sys
 from regrasp_tamp.cli.common import check_output, json_to_stdout, print_json
 from regrasp_tamp.errors import InputError
 
-RAY_HELP = ("run the jobs on Ray: without ADDRESS a local Ray runtime on this machine's cores (--workers of them); "
-            "with one, an existing cluster: auto, HOST:PORT or ray://HOST:PORT (docs/scale.md)")
+RAY_HELP = ("run the jobs on Ray: without ADDRESS a local Ray runtime on this machine (--workers CPUs where the "
+            "command has --workers, else all cores); with one, an existing cluster: auto, HOST:PORT or "
+            "ray://HOST:PORT (docs/scale.md)")
 
 
 def add_ray_option(parser) -> None:

@@ -83,10 +83,13 @@ class CollisionWorld:
     the library assets the scene names); `build_station` is called with `PLANNING_STATION_CONFIG`
     (continuous plant, no cameras) and the checker takes ownership of its diagram. A scene object
     held in the gripper starts attached, fingers at its grasp width; otherwise the fingers start
-    fully open.
+    fully open. `object_padding_m` is added to `padding_m` between the robot (and what it holds, whose
+    shapes ride on the palm) and the objects: negative lets the robot that far into an object's model
+    (an estimate whose surface is that uncertain; the table keeps `padding_m`).
     """
 
-    def __init__(self, scene: Scene, models: Mapping[str, ObjectModel] | None = None, *, padding_m: float = 0.0):
+    def __init__(self, scene: Scene, models: Mapping[str, ObjectModel] | None = None, *, padding_m: float = 0.0,
+                 object_padding_m: float = 0.0):
         models = true_models(scene) if models is None else models
         station = build_station(scene, PLANNING_STATION_CONFIG, models=models)
         self.scene, self.models = scene, dict(models)
@@ -100,6 +103,12 @@ class CollisionWorld:
         self._finger_index = np.array([plant.GetJointByName(j, self.gripper).position_start() for j in GRIPPER_JOINTS])
         self._object_start = {name: plant.GetBodyByName(self.models[name].name, m).floating_positions_start()
                               for name, m in self.object_instances.items()}
+        if object_padding_m != 0.0:
+            robot = [*plant.GetBodyIndices(self.arm), *plant.GetBodyIndices(self.gripper)]
+            for instance in self.object_instances.values():
+                for body in plant.GetBodyIndices(instance):
+                    for part in robot:
+                        self.checker.SetPaddingBetween(part, body, padding_m + object_padding_m)
         self.gripper_base = plant.GetBodyByName("gripper_base", self.gripper)
         self.X_BG = plant.GetFrameByName("grasp_frame", self.gripper).GetFixedPoseInBodyFrame().GetAsMatrix4()
         context = plant.CreateDefaultContext()

@@ -88,10 +88,16 @@ class WorldConfig:
     shape: str = "clusters"  # `world.EstimateConfig.shape`: a few convex parts (a spoon's handle stays thin
     # enough to grasp; the hull fills it out towards the bowl) or "hull"
     max_parts: int = 6  # clusters: at most this many convex parts
+    # How far an estimate's surface may lie outside the true one (the rendered depth's error, measured
+    # at most 2.9 mm, docs/world_model.md): the robot, and what it holds, may come this far into an
+    # estimate (`CollisionWorld(object_padding_m=-this)`), so a grasp on the true surface is not blocked
+    surface_tolerance_m: float = 0.003
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
-                 max_parts=(_count(self.max_parts, 1), "an integer >= 1"))
+                 max_parts=(_count(self.max_parts, 1), "an integer >= 1"),
+                 surface_tolerance_m=(math.isfinite(self.surface_tolerance_m) and self.surface_tolerance_m >= 0,
+                                      "a distance >= 0 (m)"))
 
     def estimate_config(self) -> EstimateConfig:
         return EstimateConfig(shape=self.shape, max_parts=self.max_parts)

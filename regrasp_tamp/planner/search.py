@@ -61,11 +61,13 @@ def unusable_objects(clouds_W: dict[str, np.ndarray]) -> dict[str, dict[str, str
 class RegraspSearch:
     """The regrasp graph of one planning query (`graph`, rooted at the observed scene) and the parts
     that grow it. `models`: the object models by scene name; `clouds_W` and `observed`: each
-    object's partial cloud (W) and the pose X_WO it was observed at."""
+    object's partial cloud (W) and the pose X_WO it was observed at; `surface_tolerance_m`: how far
+    the models' surfaces may lie outside the true ones (0 for the true models; estimates:
+    `WorldConfig.surface_tolerance_m`): the robot may come that far into an object's model."""
 
     def __init__(self, scene: Scene, sampler: Sampler, models: dict[str, ObjectModel], config: PlannerConfig,
                  seed: int, deadline: float, timer: StageTimer, clouds_W: dict[str, np.ndarray],
-                 observed: dict[str, np.ndarray]):
+                 observed: dict[str, np.ndarray], surface_tolerance_m: float = 0.0):
         self.scene, self.config, self.deadline, self.timer = scene, config, deadline, timer
         self.target, self.models = scene.target_object, models
         self.radius = {name: 0.5 * float(np.linalg.norm(m.extents_m[:2])) for name, m in models.items()}
@@ -74,7 +76,7 @@ class RegraspSearch:
         poses = {name: X for name, X in observed.items() if held is None or name != held.name}
         self.graph.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
                             {name: TABLE for name in poses})
-        self.world = world = CollisionWorld(scene, models)
+        self.world = world = CollisionWorld(scene, models, object_padding_m=-surface_tolerance_m)
         self.checker = checker = OperationChecker(
             world, config=OperationConfig(table_clearance_at_object_m=config.grasps.table_clearance_m))
         motion = MotionSteps(world, checker, timer, config.motion.time_limit_s)
