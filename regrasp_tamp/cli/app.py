@@ -208,9 +208,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the earlier protocol's clouds (object view 0, support view 1) instead of views 0 and 1 "
                         "fused for both (the release's)")
     p.add_argument("--json", metavar="OUT", help=JSON_HELP)
-    p.add_argument("--workers", type=count(1), default=1,
+    p.add_argument("--workers", type=count(1), default=None,
                    help="parallel worker processes, or with --ray and no ADDRESS the local runtime's CPUs "
-                        "(default 1: this process)")
+                        "(default: this process alone; with --ray, every core)")
     add_ray_option(p)
     p.set_defaults(func=cmd_eval)
 

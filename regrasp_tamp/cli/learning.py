@@ -184,12 +184,13 @@ def cmd_eval(args) -> int:
     from regrasp_tamp.learning.placement_eval import evaluate_placement
 
     check_output(args.json, "--json")
+    ray = _ray_config(args)
     methods = [m.strip() for m in args.methods.split(",")]
     result = evaluate_placement(args.data or f"data/{args.split}", methods, limit=args.limit, seed=args.seed,
                                 point_noise_m=args.point_noise_mm / 1000.0, mask_error_m=args.mask_error_mm / 1000.0,
                                 models_dir=args.models, rounds=args.rounds,
-                                views=None if args.single_view else (0, 1), workers=args.workers,
-                                ray=_ray_config(args))
+                                views=None if args.single_view else (0, 1), ray=ray,
+                                workers=args.workers or ((os.cpu_count() or 1) if ray is not None else 1))
     if args.json:
         print_json(result, args.json)
     print(f"{result['pairs']} pairs x {result['rounds']} rounds")

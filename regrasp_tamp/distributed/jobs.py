@@ -47,7 +47,7 @@ class JobsFailed(RegraspError, RuntimeError):
     def __init__(self, what: str, failures: dict[str, str], hint: str = ""):
         self.failures = dict(sorted(failures.items()))
         listed = "; ".join(f"{key}: {why}" for key, why in self.failures.items())
-        super().__init__(f"{len(self.failures)} {what} failed: {listed}{hint}")
+        super().__init__(f"{what} failed ({len(self.failures)}): {listed}{hint}")
 
 
 @dataclass(frozen=True)
