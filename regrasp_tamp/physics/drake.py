@@ -8,6 +8,7 @@ planner to check a candidate plan's placements in the physics it will be execute
 from __future__ import annotations
 
 import functools
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +22,8 @@ from regrasp_tamp.assets.library import asset_sdf
 from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.physics.protocol import NOMINAL, Dynamics, OracleConfig, StabilityResult, verdict
+
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -96,7 +99,12 @@ class DrakeOracle:
         if depth > c.penetration_tol_m:
             return StabilityResult(False, "penetration", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
         start = simulator.get_context().get_time()
-        settled = self._run(simulator, plant, plant_context, object_body)
+        try:
+            settled = self._run(simulator, plant, plant_context, object_body)
+        except RuntimeError as err:  # e.g. a sliver face of an estimated convex part: no contact surface
+            _log.warning("Drake could not simulate '%s' on '%s' (%s): judged unstable", obj.name,
+                         support.name if support is not None else "the table", str(err).splitlines()[0][:160])
+            return StabilityResult(False, "simulation_failed", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
         X_WO_rest = object_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
         X_WS_rest = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4() if support_body is not None else X_WS
         touching = self._touching(plant, scene_graph, plant_context, object_body)
