@@ -187,10 +187,11 @@ def test_a_plan_round_trips_with_its_scene_hash():
 
 
 def test_solve_shows_progress_on_a_terminal_and_nothing_but_json_with_json_dash(monkeypatch, tmp_path, capsys):
-    args = ["solve", str(TEASER), "--sampler", "heuristic"]
+    # The true models: the search starts in a few seconds (no estimates to make), whatever the machine's load.
+    args = ["solve", str(TEASER), "--sampler", "heuristic", "--knowledge", "models"]
     terminal = Terminal()
     monkeypatch.setattr(sys, "stderr", terminal)
-    assert main([*args, "--time-limit", "5", "--json", str(tmp_path / "plan.json")]) in (0, 1)
+    assert main([*args, "--time-limit", "20", "--json", str(tmp_path / "plan.json")]) in (0, 1)
     lines = [m.groups() for m in re.finditer(r"planning: (\d+) nodes, (\d+) edges, ([\d.]+) s", terminal.getvalue())]
     assert len(lines) >= 2, terminal.getvalue()  # redrawn while it plans
     assert int(lines[-1][0]) >= 1 and float(lines[-1][2]) > 1.0
