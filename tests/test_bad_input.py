@@ -164,6 +164,6 @@ def test_an_own_object_in_millimetres_and_a_floating_object_are_refused_in_one_l
         data["objects"][0] = {k: v for k, v in data["objects"][0].items() if v is not None}
         path = tmp_path / "own.yaml"
         path.write_text(yaml.safe_dump(data))
-        assert main(["scene", str(path)]) == 2
+        assert main(["-q", "scene", str(path)]) == 2  # -q: no INFO line of a first decomposition (a fresh cache)
         err = capsys.readouterr().err.strip()
         assert words in err and str(path) in err and "\n" not in err, err
