@@ -52,7 +52,7 @@ class MiningConfig:
     threshold: float = 0.8  # the planner's and the evaluation's threshold
     point_noise_m: float = 0.002
     input_turns: int = 1  # the sampler's input turns (the planner shows the object in 6)
-    clearance_check: bool = True  # False: the classifier alone judges (how the first round was mined)
+    clearance_check: bool = True  # False: the classifier alone judges (as for the shipped classifier's mined poses)
     seed: int = 0
 
 

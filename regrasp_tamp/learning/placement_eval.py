@@ -18,7 +18,7 @@ placements, keeps those scored above 0.8, and the PyBullet stability oracle judg
   of rotation **and** 3 cm of translation; two poses differ when either differs. The translation
   compared is that of the predicted world-frame transform X_WO of the placed object, i.e. where
   the origin of the object's asset frame O goes (the centre of the base of its bounding box, see
-  `assets.library`). `diversity_strict`: this project's earlier, stricter rule, poses pairwise
+  `assets.library`). `diversity_strict`: a stricter rule (the single-view protocol's), poses pairwise
   more than 3 cm apart (the object's bounding-box centre) **and** more than 30 deg apart.
   Both are averaged like `accuracy_all_pairs` (per category pair, then over category pairs).
 """
@@ -243,7 +243,7 @@ def diversity(X: np.ndarray, max_translation_m: float = 0.03, max_rotation_deg: 
 
 def diversity_strict(X_SO: np.ndarray, p_Oc: np.ndarray, min_translation_m: float = 0.03,
                      min_rotation_deg: float = 30.0) -> int:
-    """This project's earlier rule: greedy count of poses that pairwise differ by more than
+    """The strict rule: greedy count of poses that pairwise differ by more than
     min_translation (of the object point p_Oc, its bounding-box centre) **and** more than
     min_rotation (two poses 5 cm apart in the same orientation count once)."""
     chosen: list[np.ndarray] = []
@@ -264,7 +264,7 @@ def evaluate_pair(sampler, dataset: PlacementDataset, oracle: BulletOracle, obje
                   num_samples: int = 128, threshold: float = 0.8, seed: int = 0, point_noise_m: float = 0.0,
                   mask_error_m: float = 0.0, views: tuple[int, ...] | None = EVAL_VIEWS) -> dict:
     """One (pair, round): `accuracy` None when nothing is kept. `views`: fused into both clouds
-    (None: the earlier protocol, the object's view 0 and the support's view 1)."""
+    (None: the single-view protocol, the object's view 0 and the support's view 1)."""
     object_views, support_views = (views, views) if views is not None else ((0,), (1,))
     obs = observe_pair(dataset, object_name, support_name, point_noise_m, seed, mask_error_m,
                        object_views=object_views, support_views=support_views)

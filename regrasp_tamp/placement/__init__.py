@@ -26,8 +26,8 @@ def _planner_cem():
 
 def _planner_clearance():
     """No clearance check: the planner settles every proposal against the object models itself
-    (contact.settle), and the cloud-based check cost it planned scenes in an A/B run
-    (docs/planner.md: it takes poses leaning on a mug's inner wall for poses inside the wall)."""
+    (contact.settle), and with the cloud-based check it plans fewer benchmark scenes
+    (docs/history/planner.md: the check takes poses leaning on a mug's inner wall for poses inside the wall)."""
     from regrasp_tamp.placement.clearance import ClearanceConfig
 
     return ClearanceConfig(max_depth_m=None)

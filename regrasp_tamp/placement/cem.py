@@ -12,7 +12,8 @@ from regrasp_tamp.placement.geometry import axis_angle_to_matrix
 
 @dataclass(frozen=True)
 class CEMConfig:
-    """The paper's released code: population 4, 2 elites, 1 iteration, std 0.01 (barely a refinement)."""
+    """CEM settings (docs/placement.md); the paper's released code uses population 4, 2 elites,
+    1 iteration, std 0.01 on every proposal (barely a refinement)."""
 
     population: int = 8
     elites: int = 2
