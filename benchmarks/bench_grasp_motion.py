@@ -4,7 +4,7 @@
         [--sections synthesis ik motion]
 
 Prints (and writes as JSON with --out):
-1. grasp synthesis per object (the objects of scenes/tabletop.yaml, then one instance of every
+1. grasp synthesis per object (the objects of regrasp_tamp/resources/scenes/tabletop.yaml, then one instance of every
    object category lying on the table, seen by the four default cameras at 640x480): time, cloud
    size, contact pairs, candidates, the share of distinct contact pairs in force closure by the
    true mesh normals, and how many of the ranked candidates pass the full grasping-operation check

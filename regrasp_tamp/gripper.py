@@ -23,7 +23,7 @@ MAX_GRASP_WIDTH_M = GRIPPER_MAX_OPENING_M - 2 * FINGER_CLEARANCE_M
 
 @dataclass(frozen=True)
 class GripperGeometry:
-    """Gripper boxes in the grasp frame G, as in sdf/gripper.sdf (G: 0.10 m from the flange, 5 mm inside
+    """Gripper boxes in the grasp frame G, as in resources/sdf/gripper.sdf (G: 0.10 m from the flange, 5 mm inside
     the fingertips)."""
 
     max_opening_m: float = GRIPPER_MAX_OPENING_M

@@ -20,7 +20,7 @@ def test_the_command_line_refuses_bad_settings_before_planning(tmp_path, capsys)
 
 
 def test_outputs_that_cannot_be_written_are_refused_before_planning(tmp_path, capsys):
-    scene = "scenes/teaser.yaml"
+    scene = "teaser"  # a shipped scene, by name
     assert main(["solve", scene, "--json", str(tmp_path)]) == 2
     assert f"--json {tmp_path}: is a folder" in capsys.readouterr().err
     blocker = tmp_path / "file.txt"
@@ -47,7 +47,7 @@ def test_an_interrupted_command_says_so_in_one_line(monkeypatch, capsys):
     (["datagen", "--out", "unused", "--stride", "0"], "--stride"),
     (["datagen", "--out", "unused", "--workers", "0"], "--workers"),
     (["mine", "--data", "unused", "--out", "unused", "--rounds", "0"], "--rounds"),
-    (["solve", "scenes/teaser.yaml", "--threads", "0"], "--threads"),
+    (["solve", "teaser", "--threads", "0"], "--threads"),
     (["demo", "--time-limit", "inf"], "--time-limit"),
 ])
 def test_counts_and_times_out_of_range_are_refused(argv, option, capsys):

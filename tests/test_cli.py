@@ -90,7 +90,7 @@ def test_errors_of_the_input_are_one_line_and_bugs_are_bugs(monkeypatch, capsys)
         return command
 
     for error in (SceneError("x.yaml: objects[0].asset: unknown"), InputError("--pose: expected 6 numbers"),
-                  FileNotFoundError(2, "No such file or directory", "models/proposal.pt")):
+                  FileNotFoundError(2, "No such file or directory", "regrasp_tamp/placement/models/proposal.pt")):
         monkeypatch.setattr(app, "cmd_assets", failing(error))
         assert main(["assets"]) == 2
         err = capsys.readouterr().err

@@ -1,7 +1,7 @@
 """The table's SDFormat model for a given top size, written into the cache (`table_sdf`).
 
 Frame T (the body `table_top`) sits at the centre of the top surface, z up; the top is a box
-`size_m[0]` x `size_m[1]` x `TABLE_THICKNESS_M` below T, as in the committed sdf/table.sdf (1.4 x 1.0 m).
+`size_m[0]` x `size_m[1]` x `TABLE_THICKNESS_M` below T, as in resources/sdf/table.sdf (1.4 x 1.0 m).
 """
 
 from __future__ import annotations

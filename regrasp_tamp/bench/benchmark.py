@@ -3,7 +3,7 @@
     regrasp bench regrasp --scenes 30 --json OUT [--time-limit 60]
 
 The scenes are generated once by `scene_gen.generate_scene` (fixed seed) and kept as YAML in
-`benchmarks/scenes/`, so every run plans the same problems.
+`regrasp_tamp/resources/scenes/benchmark/`, so every run plans the same problems.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from tqdm import tqdm
 
-from regrasp_tamp.paths import REPO_ROOT
+from regrasp_tamp.paths import BENCH_SCENES_DIR
 from regrasp_tamp.planner.streams import STAGES
 from regrasp_tamp.scene import Scene
 
@@ -25,7 +25,6 @@ if TYPE_CHECKING:
     from regrasp_tamp.distributed import RayConfig
     from regrasp_tamp.planner import PlannerConfig
 
-BENCH_SCENES_DIR = REPO_ROOT / "benchmarks" / "scenes"
 BENCH_SEED = 2021
 
 
@@ -175,7 +174,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
                           ray: RayConfig | None = None, knowledge: str = "perceived",
                           scene_seed: int = BENCH_SEED) -> dict:
     """One row per (scene, method) and a summary per method (`models_dir`: the learned sampler's
-    weights, default models/; `threads`: its torch threads, default `PLANNER_THREADS`). With `ray`
+    weights, default the shipped weights; `threads`: its torch threads, default `PLANNER_THREADS`). With `ray`
     every scene is a Ray task on one CPU (docs/scale.md); the rows come in scene order either way.
     `knowledge`: where the planner's object models come from (`solve_regrasp`), recorded at the top.
     `scene_seed`: another seed draws a fresh set of scenes (`scene_gen`, written to
@@ -183,7 +182,7 @@ def run_regrasp_benchmark(num_scenes: int, methods: tuple[str, ...] = ("learned"
     from regrasp_tamp.planner import PlannerConfig
 
     planner = planner or PlannerConfig()
-    directory = BENCH_SCENES_DIR if scene_seed == BENCH_SEED else REPO_ROOT / "out" / f"bench_scenes_seed{scene_seed}"
+    directory = BENCH_SCENES_DIR if scene_seed == BENCH_SEED else Path("out") / f"bench_scenes_seed{scene_seed}"
     scenes = benchmark_scenes(num_scenes, directory, scene_seed)
     samplers = _samplers(tuple(methods), models_dir, threads)
     options = {"time_limit": time_limit, "seed": seed, "execute": execute, "closed_loop": closed_loop,

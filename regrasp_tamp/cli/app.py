@@ -19,7 +19,9 @@ from regrasp_tamp.cli.common import (
     DEFAULT_SCENE,
     JSON_HELP,
     KNOWLEDGE_HELP,
+    MODELS_HELP,
     PLANNER_HELP,
+    SCENE_HELP,
     THREADS_HELP,
     configure_logging,
     count,
@@ -78,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_assets)
 
     p = sub.add_parser("scene", help="load a scene into the Drake station and summarise it")
-    p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
+    p.add_argument("scene", nargs="?", default=DEFAULT_SCENE, help=SCENE_HELP + " (default: teaser)")
     p.add_argument("--json", metavar="OUT", help=JSON_HELP + ": the summary")
     p.add_argument("--html", metavar="OUT", help="write the MeshCat scene (with point clouds) as HTML")
     p.add_argument("--clouds", action="store_true", help="also render the cameras and count cloud points")
@@ -115,7 +117,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("kind", choices=("proposal", "classifier"))
     p.add_argument("--data", required=True, metavar="DIR", help="training dataset (regrasp datagen --split train)")
     p.add_argument("--test-data", metavar="DIR", help="held-out dataset for the model card's metrics")
-    p.add_argument("--out", help="weights file (default models/KIND.pt; checkpoint and card beside it)")
+    p.add_argument("--out", help=("weights file (default models/KIND.pt under the current folder, never the shipped "
+                                  "weights; checkpoint and card beside it)"))
     p.add_argument("--steps", type=int, default=20000)
     p.add_argument("--minutes", type=float, default=120.0, help="wall-time budget (default 120)")
     p.add_argument("--batch", type=int, help="batch size (default 8 proposal, 32 classifier)")
@@ -133,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("mine", help="label the sampler's own kept proposals on a dataset (hard examples)")
     p.add_argument("--data", required=True, metavar="DIR", help="source dataset (regrasp datagen --split train)")
     p.add_argument("--out", required=True, metavar="DIR", help="new dataset folder: source poses + mined ones")
-    p.add_argument("--models", metavar="DIR", help="sampler weights (default models/)")
+    p.add_argument("--models", metavar="DIR", help=MODELS_HELP)
     p.add_argument("--workers", type=count(1), default=2)
     p.add_argument("--limit", type=count(1), help="first N pairs only (quick checks)")
     p.add_argument("--rounds", type=count(1), default=2, help="sampler calls per pair (default 2)")
@@ -145,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_mine)
 
     p = sub.add_parser("solve", help="plan a regrasp for a scene")
-    p.add_argument("scene", help="scene YAML")
+    p.add_argument("scene", help=SCENE_HELP)
     p.add_argument("--json", metavar="PLAN.json", help=JSON_HELP.replace("the result", "the plan")
                    + "; `regrasp execute` runs it")
     p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the plan (or of its execution)")
@@ -182,7 +185,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also execute closed loop: re-plan from the real state after a placement drifts")
     p.add_argument("--config", metavar="FILE", help=CONFIG_HELP)
     p.add_argument("--planner", action="append", metavar="SECTION.FIELD=VALUE", help=PLANNER_HELP)
-    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
+    p.add_argument("--models", metavar="DIR", help=MODELS_HELP)
     p.add_argument("--seed", type=count(0), default=0)
     p.add_argument("--json", metavar="OUT", help=JSON_HELP + ": rows and summary")
     p.add_argument("--threads", type=count(1), default=None, help=THREADS_HELP)
@@ -200,7 +203,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--point-noise-mm", type=float, default=0.0, help="Gaussian noise on both clouds (mm)")
     p.add_argument("--mask-error-mm", type=float, default=0.0,
                    help="segmentation error on both clouds: > 0 grows the masks, < 0 shrinks them (mm)")
-    p.add_argument("--models", metavar="DIR", help="the learned sampler's weights (default models/)")
+    p.add_argument("--models", metavar="DIR", help=MODELS_HELP)
     p.add_argument("--seed", type=int, default=0, help="round r uses seed SEED + r")
     p.add_argument("--rounds", type=int, default=5,
                    help="rounds of sampling per pair (default 5, the released protocol; 1 for quick checks)")
@@ -215,7 +218,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_eval)
 
     p = sub.add_parser("demo", help="run the main job on the default scene and write an HTML replay")
-    p.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: the teaser)")
+    p.add_argument("scene", nargs="?", default=DEFAULT_SCENE, help=SCENE_HELP + " (default: teaser)")
     p.add_argument("--html", default="out/demo.html", help="where to write the replay (default out/demo.html)")
     p.add_argument("--port", type=int, default=7000, help="MeshCat port (default 7000)")
     p.add_argument("--sampler", choices=("learned", "random", "heuristic"), default="learned")
@@ -227,7 +230,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=count(1), default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("grasps", help="list valid grasps of one object in a scene, with their IK solutions")
-    p.add_argument("scene", help="scene YAML")
+    p.add_argument("scene", help=SCENE_HELP)
     p.add_argument("--object", required=True, help="scene object name")
     p.add_argument("--json", metavar="OUT", help=JSON_HELP + ": the grasps")
     p.add_argument("--html", metavar="OUT", help="write a MeshCat view of the grasps as HTML")
@@ -253,13 +256,13 @@ def build_parser() -> argparse.ArgumentParser:
                                                              "and scores, best first")
     p.add_argument("--html", metavar="OUT", help="write a MeshCat view of the best placements as HTML")
     p.add_argument("--show", type=count(1), default=5, help="placements listed and drawn (default 5)")
-    p.add_argument("--models", metavar="DIR", help="the sampler's weights (default models/)")
+    p.add_argument("--models", metavar="DIR", help=MODELS_HELP)
     p.add_argument("--threads", type=count(1), default=None, help=THREADS_HELP)
     p.set_defaults(func=cmd_place)
 
     p = sub.add_parser("execute", help="execute a saved plan (regrasp solve --json) in Drake's physics")
     p.add_argument("plan", metavar="PLAN.json", help="a plan written by `regrasp solve --json`")
-    p.add_argument("scene", metavar="SCENE.yaml", help="the scene it was made for")
+    p.add_argument("scene", metavar="SCENE", help="the scene it was made for: " + SCENE_HELP)
     p.add_argument("--html", metavar="OUT.html", help="write a MeshCat replay of the execution")
     p.add_argument("--json", metavar="OUT", help=JSON_HELP + ": the execution's record")
     p.add_argument("--closed-loop", action="store_true",

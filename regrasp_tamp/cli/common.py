@@ -13,9 +13,11 @@ import time
 from pathlib import Path
 
 from regrasp_tamp.errors import InputError
-from regrasp_tamp.paths import SCENES_DIR
+from regrasp_tamp.paths import BENCH_SCENES_DIR, SCENES_DIR
 
-DEFAULT_SCENE = SCENES_DIR / "teaser.yaml"
+DEFAULT_SCENE = "teaser"
+MODELS_HELP = "the placement sampler's weights (default: the shipped ones, regrasp_tamp/placement/models/)"
+SCENE_HELP = "scene YAML, or the name of a scene the package ships (teaser, tabletop, bench_00 ... bench_29)"
 PLANNER_HELP = ("set a PlannerConfig field, SECTION.FIELD=VALUE (repeatable, after --config), e.g. --planner "
                 "certification.recovery_tilt_deg=5")
 CONFIG_HELP = "the planner's settings as YAML, {section: {field: value}} (see docs/planner.md)"
@@ -29,6 +31,16 @@ _log = logging.getLogger("regrasp_tamp.cli")
 # Where `print_json(data, "-")` writes: standard output as it was when `main` started (`main`
 # sends the commands' other printing to standard error while JSON goes to standard output).
 json_stream = None
+
+
+def scene_path(scene: str) -> Path:
+    """The YAML file of the scene argument: a path as given when it exists, else a shipped scene's
+    name (`SCENES_DIR`, `BENCH_SCENES_DIR`); an unknown name is left to `Scene.from_yaml`'s error."""
+    path = Path(scene)
+    if path.exists() or path.suffix:
+        return path
+    shipped = [d / f"{scene}.yaml" for d in (SCENES_DIR, BENCH_SCENES_DIR) if (d / f"{scene}.yaml").is_file()]
+    return shipped[0] if shipped else path
 
 
 def json_to_stdout(args) -> bool:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import logging
 
-from regrasp_tamp.cli.common import check_output, json_to_stdout, print_json
+from regrasp_tamp.cli.common import check_output, json_to_stdout, print_json, scene_path
 
 _log = logging.getLogger("regrasp_tamp.cli")
 
@@ -21,7 +21,7 @@ def cmd_execute(args) -> int:
 
     check_output(args.json, "--json")
     check_output(args.html, "--html")
-    scene = Scene.from_yaml(args.scene)
+    scene = Scene.from_yaml(scene_path(args.scene))
     plan = Plan.from_json(args.plan)
     plan.check_made_for(scene, args.plan)
     say = (lambda line: None) if json_to_stdout(args) else print  # noqa: E731

@@ -11,6 +11,7 @@ from regrasp_tamp.cli.common import (
     json_to_stdout,
     planner_config,
     print_json,
+    scene_path,
     write_output,
 )
 from regrasp_tamp.errors import InputError
@@ -47,7 +48,7 @@ def cmd_scene(args) -> int:
 
     check_output(args.json, "--json")
     check_output(args.html, "--html")
-    scene = Scene.from_yaml(args.scene)
+    scene = Scene.from_yaml(scene_path(args.scene))
     meshcat = start_meshcat(args.port) if args.html or args.port else None
     if meshcat is not None:
         frame_workspace(meshcat, scene)
@@ -92,7 +93,7 @@ def cmd_demo(args) -> int:
         start_meshcat,
     )
 
-    scene = Scene.from_yaml(args.scene)
+    scene = Scene.from_yaml(scene_path(args.scene))
     print(f"[1/5] scene '{scene.name}' ({args.scene}): target {scene.target_object}")
     meshcat = start_meshcat(args.port)
     frame_workspace(meshcat, scene)
@@ -157,7 +158,7 @@ def cmd_solve(args) -> int:
 
     check_output(args.json, "--json")
     check_output(args.html, "--html")
-    scene = Scene.from_yaml(args.scene)
+    scene = Scene.from_yaml(scene_path(args.scene))
     config = planner_config(args, f"search.algorithm={args.search}",
                             f"certification.drake_check_plans={str(args.drake_check).lower()}")
     sampler = make_sampler(args.sampler, threads=args.threads)
@@ -260,7 +261,7 @@ def cmd_grasps(args) -> int:
 
     check_output(args.json, "--json")
     check_output(args.html, "--html")
-    scene = Scene.from_yaml(args.scene)
+    scene = Scene.from_yaml(scene_path(args.scene))
     names = [o.name for o in scene.objects]
     if args.object not in names:
         raise InputError(f"no object '{args.object}' in scene '{scene.name}' (objects: {', '.join(names)})")

@@ -7,7 +7,7 @@ with point-contact fallback) inside a diagram with
   of a shape-preserving cubic through the planned knots), its torques saturated at the UR5's
   effort limits;
 - the gripper: `GripperController`, a PD on the finger opening whose force is clamped to the grip
-  force (`grip_force_n`, 100 N a finger, under the fingers' effort limit of 235 N in sdf/gripper.sdf)
+  force (`grip_force_n`, 100 N a finger, under the fingers' effort limit of 235 N in resources/sdf/gripper.sdf)
   and a PD that keeps the fingers centred on G.
   Where the plan has the hand closed on the object, the fingers are commanded `squeeze_m` past the
   grasp width, so the object is held by the force-limited squeeze and friction alone (nothing is

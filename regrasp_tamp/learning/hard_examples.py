@@ -8,7 +8,7 @@ poses where it is wrong. This stage runs the learned sampler on every training p
 the batch maker shows it: a partial view in a resting orientation, yawed), labels a random dozen
 of the proposals it keeps (score above 0.8) per call with the PyBullet oracle, and writes a
 dataset folder in the usual format whose shards are the original poses plus these (source
-"mined"). `regrasp train classifier --data OUT --mined-fraction F --init models/classifier_base.pt`
+"mined"). `regrasp train classifier --data OUT --mined-fraction F --init MODELS_DIR/classifier_base.pt`
 then fine-tunes on both (docs/placement.md).
 Resumable: a pair whose mined shard exists (and reads) is skipped. `--ray [ADDRESS]` runs the
 pairs as Ray tasks (docs/scale.md); each worker writes its pair's mined shard itself.

@@ -391,7 +391,7 @@ def evaluate_placement(dataset_dir: str, methods: list[str], limit: int | None =
                        ray: RayConfig | None = None, num_samples: int = 128) -> dict:
     """Rows per (pair, round, method) and, per method, the summary and the values per category
     pair (see the module doc); round r uses seed `seed + r`. `models_dir`: the learned sampler's
-    weights (default models/); `views`: see `evaluate_pair`; `num_samples`: placements drawn per
+    weights (default: the shipped ones); `views`: see `evaluate_pair`; `num_samples`: placements drawn per
     (pair, round, method), 128 in the protocol. Each (pair, round) is one job, run in
     this process (`workers` 1), a pool of `workers` processes, or on Ray (`ray`; the dataset then
     a folder every node sees); the rows are the same, in the same order, wherever they ran.

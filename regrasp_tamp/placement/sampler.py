@@ -27,7 +27,7 @@ from regrasp_tamp.placement.pointnet2 import fold_batch_norms
 MIN_OBJECT_POINTS = 32
 MIN_SUPPORT_POINTS = 64
 MAX_CLOUD_EXTENT_M = 2.0  # wider than any tabletop object or support (the table patch is 0.4 m)
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+MODELS_DIR = Path(__file__).resolve().parent / "models"  # the shipped weights and their model cards
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,7 +121,7 @@ class PlacementSampler:
     @classmethod
     def load(cls, directory: str | Path = MODELS_DIR, cem: CEMConfig | None = None,
              threads: int = 1) -> PlacementSampler:
-        """The shipped weights (`models/proposal.pt`, `models/classifier.pt`)."""
+        """The weights `proposal.pt` and `classifier.pt` in `directory` (default: the shipped ones, `MODELS_DIR`)."""
         from regrasp_tamp.placement.train import load_model
 
         directory = Path(directory)

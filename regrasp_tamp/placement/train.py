@@ -46,7 +46,7 @@ class TrainConfig:
     threads: int = 1
     proposals: int = 32  # generator: predictions per sample in the matching loss
     mined_fraction: float = 0.0  # classifier: share of samples from mined poses (regrasp_tamp.learning.hard_examples)
-    init: str | None = None  # weights to start from (fine-tuning), e.g. models/classifier.pt
+    init: str | None = None  # weights to start from (fine-tuning), e.g. regrasp_tamp/placement/models/classifier.pt
 
 
 def classifier_loss_weights(losses: str) -> dict:
