@@ -30,6 +30,15 @@ def test_outputs_that_cannot_be_written_are_refused_before_planning(tmp_path, ca
     assert main(["bench", "regrasp", "--scenes", "1", "--json", str(tmp_path)]) == 2
 
 
+def test_a_scene_is_a_yaml_path_or_a_shipped_scenes_name(tmp_path, capsys):
+    assert main(["scene", "tabletop", "--json", str(tmp_path / "tabletop.json")]) == 0
+    assert main(["scene", "tabeltop"]) == 2
+    assert capsys.readouterr().err.strip().endswith("tabeltop: no such scene file, and no shipped scene of that name "
+                                                    "(teaser, tabletop, bench_00 ... bench_29)")
+    assert main(["scene", str(tmp_path / "mine.yaml")]) == 2
+    assert "mine.yaml: scene file not found" in capsys.readouterr().err
+
+
 def test_an_interrupted_command_says_so_in_one_line(monkeypatch, capsys):
     from regrasp_tamp.cli import app
 

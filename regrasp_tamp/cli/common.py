@@ -35,12 +35,15 @@ json_stream = None
 
 def scene_path(scene: str) -> Path:
     """The YAML file of the scene argument: a path as given when it exists, else a shipped scene's
-    name (`SCENES_DIR`, `BENCH_SCENES_DIR`); an unknown name is left to `Scene.from_yaml`'s error."""
+    name (`SCENES_DIR`, `BENCH_SCENES_DIR`). A missing file with a suffix is left to `Scene.from_yaml`'s error."""
     path = Path(scene)
     if path.exists() or path.suffix:
         return path
     shipped = [d / f"{scene}.yaml" for d in (SCENES_DIR, BENCH_SCENES_DIR) if (d / f"{scene}.yaml").is_file()]
-    return shipped[0] if shipped else path
+    if not shipped:
+        raise InputError(f"{scene}: no such scene file, and no shipped scene of that name (teaser, tabletop, "
+                         "bench_00 ... bench_29)")
+    return shipped[0]
 
 
 def json_to_stdout(args) -> bool:
