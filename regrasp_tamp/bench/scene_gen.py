@@ -6,12 +6,17 @@ the table or, sometimes, in the gripper. The target grasp is one of the target's
 grasps that is *not* directly achievable: its grasping operation fails at the target's initial
 pose (or, for a held target, it differs from the held grasp), so at least one regrasp is needed,
 and the problem is solvable in principle (see `_choose_grasps`).
+
+`scene_drafts` replays a scene's tries up to the grasp choice (their layouts and candidate grasps,
+with the grasp choice's own random draws but none of its drops and checks): a fraction of the
+time of `generate_scene`, with the same draws (tests/test_scene_gen.py).
 """
 
 from __future__ import annotations
 
 import zlib
-from dataclasses import dataclass
+from collections.abc import Iterator
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -67,9 +72,56 @@ def _mesh_cloud(name: str, X_WO: np.ndarray, rng: np.random.Generator, n: int = 
     return points @ X_WO[:3, :3].T + X_WO[:3, 3]
 
 
+@dataclass(frozen=True, eq=False)
+class Draft:
+    """One try of `generate_scene` before its grasps are chosen: what the try's random draws and
+    physics drops fixed (the target asset, whether it starts in the gripper, the resting objects
+    and where they lie, by label) and the target's synthesised grasps in the order they are tried."""
+
+    target: str
+    held: bool
+    entries: tuple[SceneObject, ...]  # the resting objects (the target first, unless held)
+    placed: dict[str, tuple[str, np.ndarray]]  # label -> (asset, X_WO) of each resting object
+    candidates: tuple  # the target's grasps (synthesised at its pose, or at a resting pose if held), shuffled
+    rng_state: dict = field(repr=False)  # the random generator's state when the try's grasps are chosen
+
+    def rng(self) -> np.random.Generator:
+        """A random generator in the state from which `generate_scene` chooses this try's grasps."""
+        rng = np.random.default_rng()
+        rng.bit_generator.state = self.rng_state
+        return rng
+
+
+def _scene_rng(index: int, seed: int) -> np.random.Generator:
+    return np.random.default_rng([seed, index, zlib.crc32(b"regrasp-bench")])
+
+
 def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenConfig()) -> Scene:
     """The index-th benchmark scene (deterministic from (index, seed))."""
-    rng = np.random.default_rng([seed, index, zlib.crc32(b"regrasp-bench")])
+    rng = _scene_rng(index, seed)
+    for draft in _drafts(rng, config):
+        scene = _choose_grasps(f"bench_{index:02d}", list(draft.entries), draft.placed, draft.target, draft.held,
+                               list(draft.candidates), rng, seed, config)
+        if scene is not None:
+            return scene
+    raise RuntimeError(f"could not generate benchmark scene {index} in {config.max_tries} tries")
+
+
+def scene_drafts(index: int, seed: int = 0, config: SceneGenConfig = SceneGenConfig()) -> Iterator[Draft]:
+    """The drafts of `generate_scene(index, seed, config)`'s tries in order (tries that place too few
+    objects or find too few grasps have none), without choosing grasps: between drafts only the
+    grasp choice's random draws are made (`_witness_draws`), none of its drops and checks, so the
+    draws stay those of `generate_scene` at a fraction of its time. The scene it returns is made
+    from one of these drafts; the tries after it are drafted too, as if it had failed."""
+    rng = _scene_rng(index, seed)
+    for draft in _drafts(rng, config):
+        yield draft
+        if _grasps_checked(draft.target, list(draft.candidates), config):
+            _witness_draws(draft.target, draft.placed, rng, config.witness_drops)
+
+
+def _drafts(rng: np.random.Generator, config: SceneGenConfig) -> Iterator[Draft]:
+    """Up to `config.max_tries` tries' drafts; the caller's draws between them come from `rng` too."""
     test = [a for a in asset_library().values() if a.split == "test"]
     objects = sorted(a.name for a in test if a.kind == "object")
     supports = sorted(a.name for a in test if a.kind == "support")
@@ -81,7 +133,7 @@ def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenC
         elif rng.uniform() < config.distractor_fraction:
             names.append(objects[rng.integers(len(objects))])
         held = rng.uniform() < config.held_fraction
-        placed: dict[str, np.ndarray] = {}
+        placed: dict[str, tuple[str, np.ndarray]] = {}
         entries = []
         for k, asset in enumerate(names):
             label = f"{asset.rsplit('_', 1)[0]}_{k}" if k else "target"
@@ -106,10 +158,14 @@ def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenC
         if len(candidates) < 4:
             continue
         candidates = [candidates[i] for i in rng.permutation(len(candidates))]
-        scene = _choose_grasps(f"bench_{index:02d}", entries, placed, target, held, candidates, rng, seed, config)
-        if scene is not None:
-            return scene
-    raise RuntimeError(f"could not generate benchmark scene {index} in {config.max_tries} tries")
+        yield Draft(target, held, tuple(entries), placed, tuple(candidates), rng.bit_generator.state)
+
+
+def _grasps_checked(target: str, candidates: list, config: SceneGenConfig) -> list:
+    """The candidate grasps tried as held and target grasps: the first `config.max_grasps_checked`
+    with the centre of mass within `config.max_com_offset_m` of the finger axis."""
+    p_OScm = get_asset(target).p_OScm
+    return [g for g in candidates if axis_distance(g, p_OScm) <= config.max_com_offset_m][: config.max_grasps_checked]
 
 
 def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: str, held: bool,
@@ -140,8 +196,7 @@ def _choose_grasps(name: str, entries: list[SceneObject], placed: dict, target: 
             return None
         return scene
 
-    p_OScm = get_asset(target).p_OScm
-    checks = [g for g in candidates if axis_distance(g, p_OScm) <= config.max_com_offset_m][: config.max_grasps_checked]
+    checks = _grasps_checked(target, candidates, config)
     if not checks:
         return None
     witnesses = _witness_poses(target, placed, rng, config.witness_drops)
@@ -207,8 +262,14 @@ def _witness_poses(target: str, placed: dict, rng: np.random.Generator,
                    num: int) -> list[tuple[str | None, np.ndarray]]:
     """(support label or None for the table, X_WO): resting poses of the target dropped (physics) in
     random orientations on the scene's supports and on the table at free spots."""
-    from regrasp_tamp.physics.bullet import bullet_oracle
+    return _witness_drops(target, _witness_draws(target, placed, rng, num))
 
+
+def _witness_draws(target: str, placed: dict, rng: np.random.Generator, num: int) -> list[tuple]:
+    """The random draws of `_witness_poses`, in its order, one (support label, support asset, X_WS,
+    release pose, table spot) per witness: on a support, the release pose X_SO and no spot; on the
+    table, (None, None, None, the release pose on the ground, the (xy, yaw) of a free table spot or
+    None when none was found)."""
     obj = get_asset(target)
     supports = [(label, a, X) for label, (a, X) in placed.items()
                 if label != "target" and get_asset(a).kind == "support"]
@@ -223,15 +284,32 @@ def _witness_poses(target: str, placed: dict, rng: np.random.Generator,
             support = get_asset(asset)
             X[:2, 3] = rng.uniform(-0.3, 0.3, 2) * _radius(asset)
             X[2, 3] = support.mesh.vertices[:, 2].max() + 0.01 - lowest
-            X_SO = bullet_oracle().drop(obj, support, X)
-            out.append((label, X_WS @ X_SO))
+            out.append((label, asset, X_WS, X, None))
         else:
             X[2, 3] = 0.01 - lowest
-            rest = bullet_oracle().drop(obj, None, X)
+            spot = None
             for _ in range(50):
                 xy = rng.uniform([WORKSPACE_X[0], WORKSPACE_Y[0]], [WORKSPACE_X[1], WORKSPACE_Y[1]])
                 if all(np.linalg.norm(xy - X_WO[:2, 3]) > _radius(target) + _radius(a) + 0.02
                        for label, (a, X_WO) in placed.items() if label != "target"):
-                    out.append((None, _place(rest, xy, rng.uniform(0, 2 * np.pi))))
+                    spot = (xy, rng.uniform(0, 2 * np.pi))
                     break
+            out.append((None, None, None, X, spot))
+    return out
+
+
+def _witness_drops(target: str, draws: list[tuple]) -> list[tuple[str | None, np.ndarray]]:
+    """The drops of `_witness_draws`' release poses, in order (one on the ground is dropped even
+    when no free spot was found for it: its drop is part of the generator's physics state)."""
+    from regrasp_tamp.physics.bullet import bullet_oracle
+
+    obj = get_asset(target)
+    out = []
+    for label, asset, X_WS, X, spot in draws:
+        if label is not None:
+            out.append((label, X_WS @ bullet_oracle().drop(obj, get_asset(asset), X)))
+        else:
+            rest = bullet_oracle().drop(obj, None, X)
+            if spot is not None:
+                out.append((None, _place(rest, *spot)))
     return out
