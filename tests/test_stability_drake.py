@@ -71,3 +71,25 @@ def test_a_drake_trial_in_the_physics_worker_is_this_processs(physics_worker):
         there = in_worker("drake_rest_pose", spoon, bowl, X_SO, 0.05).result()
         here = drake_oracle().rest_pose(spoon, bowl, X_SO, 0.05)
         assert (there is None) == (here is None) and (here is None or max(pose_change(here, there)) < 1e-6)
+
+
+def test_a_simulation_drake_cannot_run_is_judged_unstable_for_the_support_and_the_object(monkeypatch, caplog):
+    """Drake raises on some estimated shapes (a sliver face gives no contact surface): settling the
+    support alone or dropping the object on it, the verdict is "simulation_failed", logged, not an error."""
+    spoon, bowl = get_asset("spoon_00"), get_asset("bowl_00")
+    above = np.eye(4)
+    above[2, 3] = bowl.extents_m[2] + 0.05
+
+    def fails(*args):
+        raise RuntimeError("Cannot instantiate plane from normal n_F = [0 0 -1.5e-11]; its magnitude is too small")
+
+    oracle = DrakeOracle()
+    monkeypatch.setattr(oracle, "_run", fails)
+    result = oracle.check(spoon, bowl, above)  # the bowl is settled first: that simulation fails
+    assert not result.stable and result.reason == "simulation_failed"
+    monkeypatch.undo()
+    oracle.settled_support_pose(bowl)
+    monkeypatch.setattr(oracle, "_run", fails)
+    result = oracle.check(spoon, bowl, above)  # the bowl settled before: the drop fails
+    assert not result.stable and result.reason == "simulation_failed"
+    assert sum("Drake could not simulate 'spoon_00' on 'bowl_00'" in r.getMessage() for r in caplog.records) == 2

@@ -84,7 +84,10 @@ class DrakeOracle:
         if dynamics != NOMINAL:
             raise ValueError("the Drake oracle runs nominal dynamics only")
         c = self.config
-        X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
+        try:
+            X_WS = self.settled_support_pose(support) if support is not None else np.eye(4)
+        except RuntimeError as err:  # the support alone cannot be simulated (as below)
+            return self._failed(obj, support, X_SO, err)
         X_WO_target = X_WS @ X_SO
         X_WO_start = X_WO_target.copy()
         X_WO_start[2, 3] += c.raise_m if raise_m is None else raise_m
@@ -102,9 +105,7 @@ class DrakeOracle:
         try:
             settled = self._run(simulator, plant, plant_context, object_body)
         except RuntimeError as err:  # e.g. a sliver face of an estimated convex part: no contact surface
-            _log.warning("Drake could not simulate '%s' on '%s' (%s): judged unstable", obj.name,
-                         support.name if support is not None else "the table", str(err).splitlines()[0][:160])
-            return StabilityResult(False, "simulation_failed", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
+            return self._failed(obj, support, X_SO, err)
         X_WO_rest = object_body.EvalPoseInWorld(plant_context).GetAsMatrix4()
         X_WS_rest = support_body.EvalPoseInWorld(plant_context).GetAsMatrix4() if support_body is not None else X_WS
         touching = self._touching(plant, scene_graph, plant_context, object_body)
@@ -114,6 +115,14 @@ class DrakeOracle:
                                                    settled, support_body is not None)
         return StabilityResult(stable, reason, np.linalg.inv(X_WS_rest) @ X_WO_rest, np.zeros((0, 3)), dp, dth, sp,
                                sth, simulator.get_context().get_time() - start)
+
+    @staticmethod
+    def _failed(obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray, err: RuntimeError) -> StabilityResult:
+        """A simulation Drake cannot run (a sliver face of an estimated part: no contact surface) is
+        judged unstable, logged."""
+        _log.warning("Drake could not simulate '%s' on '%s' (%s): judged unstable", obj.name,
+                     support.name if support is not None else "the table", str(err).splitlines()[0][:160])
+        return StabilityResult(False, "simulation_failed", X_SO.copy(), np.zeros((0, 3)), 0.0, 0.0, 0.0, 0.0, 0.0)
 
     def rest_pose(self, obj: ObjectModel, support: ObjectModel | None, X_SO: np.ndarray,
                   max_shift_m: float) -> np.ndarray | None:
