@@ -173,6 +173,21 @@ def test_cluster_parts_keep_cavities_open(bench):
         assert clusters.mesh.bounds[0, 2] > -1e-9
 
 
+def test_split_parts_open_the_cavities_the_cameras_saw_into(bench):
+    """Splitting the parts that rise above what was seen under them (a mug's and an open box's
+    inside) takes a quarter or more off the estimate's volume and none of the true object."""
+    scene, X_WO_true, clouds_W = bench
+    for name in ("mug_1", "box_2"):
+        whole = estimate_model(name, clouds_W[name], 0.0, EstimateConfig(shape="clusters"))
+        config = EstimateConfig(shape="clusters", split_rise_m=0.004)
+        split = estimate_model(name, clouds_W[name], 0.0, config)
+        _, parts_W, _, _ = _truth(scene, X_WO_true, name)
+        assert len(whole.parts) < len(split.parts) <= config.max_split_parts
+        assert split.volume_m3 <= 0.8 * whole.volume_m3
+        assert _contained(split, parts_W, np.random.default_rng(0)) >= 0.9
+        assert split.name != whole.name  # another estimate, another model (and SDF cache folder)
+
+
 def test_bad_clouds_name_the_object(bench):
     _, _, clouds_W = bench
     mug = clouds_W["mug_1"]

@@ -92,15 +92,22 @@ class WorldConfig:
     # at most 2.9 mm, docs/world_model.md): the robot, and what it holds, may come this far into an
     # estimate (`CollisionWorld(object_padding_m=-this)`), so a grasp on the true surface is not blocked
     surface_tolerance_m: float = 0.003
+    # clusters: split a part that rises this far above what the cameras saw under it (a cavity seen into;
+    # `world.EstimateConfig.split_rise_m`), up to `max_split_parts` parts; None: no splitting
+    split_rise_m: float | None = None
+    max_split_parts: int = 16
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
                  max_parts=(_count(self.max_parts, 1), "an integer >= 1"),
+                 split_rise_m=(self.split_rise_m is None or _positive(self.split_rise_m), "None or a distance > 0 (m)"),
+                 max_split_parts=(_count(self.max_split_parts, self.max_parts), "an integer >= max_parts"),
                  surface_tolerance_m=(math.isfinite(self.surface_tolerance_m) and self.surface_tolerance_m >= 0,
                                       "a distance >= 0 (m)"))
 
     def estimate_config(self) -> EstimateConfig:
-        return EstimateConfig(shape=self.shape, max_parts=self.max_parts)
+        return EstimateConfig(shape=self.shape, max_parts=self.max_parts, split_rise_m=self.split_rise_m,
+                              max_split_parts=self.max_split_parts)
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,10 @@ projection onto the support adds the footprint it must stand on; two shapes are 
   every cavity (a bowl's or a mug's inside).
 - `"clusters"`: k-means clusters of the cloud, each closed down to the support only where no other
   cluster is seen below it, grown by their neighbours' nearest points so that their hulls overlap, and
-  each cluster's hull one part: a few convex parts that keep cavities partly open.
+  each cluster's hull one part: a few convex parts that keep cavities partly open. With
+  `split_rise_m`, a part whose top rises that far above the highest point seen under it (its hull
+  bridges a cavity the cameras saw into: across a bowl from rim to rim) is split in two, again
+  until none does (or `max_split_parts`): the cavity opens where it was seen.
 
 Mass: nothing in a cloud says what an object is made of, and a default density times the hull volume
 is meaningless for thin-walled objects (the hulls are 2-11 times the material, a bowl's 9-11 times). The estimate
@@ -70,6 +73,12 @@ class EstimateConfig:
     shadow_gap_m: float = 0.01  # within this xy radius and at least this much lower
     overlap_spacing_factor: float = 1.5  # clusters: each part also takes its neighbours' points this many
     # point spacings away, so that adjacent hulls overlap instead of leaving slits between them
+    # clusters: a part whose top rises more than `split_rise_m` above the highest point seen in some xy cell
+    # of `split_cell_m` under it spans a cavity seen into (a bowl's or a mug's inside, the gap between a
+    # handle and a blade): it is split in two, until no part does or there are `max_split_parts` parts.
+    split_rise_m: float | None = None
+    split_cell_m: float = 0.006
+    max_split_parts: int = 16
     prior_mass_kg: float = 0.1  # the stated mass prior (module doc), spread uniformly over the shape
     seed: int = 0  # k-means initialisation
 
@@ -78,6 +87,8 @@ class EstimateConfig:
             raise ValueError(f"EstimateConfig.shape: '{self.shape}' is not one of {', '.join(SHAPES)}")
         if self.min_points < 4 or self.max_parts < 1 or self.prior_mass_kg <= 0 or self.max_extent_m <= 0:
             raise ValueError("EstimateConfig: min_points >= 4, max_parts >= 1, prior_mass_kg > 0 and max_extent_m > 0")
+        if self.max_split_parts < self.max_parts or self.split_cell_m <= 0:
+            raise ValueError("EstimateConfig: max_split_parts >= max_parts and split_cell_m > 0")
 
 
 @dataclass(frozen=True, eq=False)
@@ -241,13 +252,54 @@ def _cluster_hulls(name: str, points_O: np.ndarray, on_support: bool, config: Es
     spacing = float(np.median(cKDTree(points_O).query(points_O, k=2)[0][:, 1]))
     near = cKDTree(points_O).query_pairs(config.overlap_spacing_factor * spacing, output_type="ndarray")
     near = np.concatenate([near, near[:, ::-1]])
-    hulls = []
-    for label in np.unique(labels):
+
+    def part(label: int) -> trimesh.Trimesh:
         mine = labels == label
         mine[near[labels[near[:, 0]] == label, 1]] = True
         cluster = _closed_down(points_O[mine], projected[mine]) if on_support else points_O[mine]
-        hulls.append(_padded_hull(cluster, config.min_thickness_m))
-    return hulls
+        return _padded_hull(cluster, config.min_thickness_m)
+
+    hulls = {int(label): part(label) for label in np.unique(labels)}
+    if config.split_rise_m is None:
+        return list(hulls.values())
+    cells, tops = _seen_tops(points_O, config.split_cell_m)
+    queue = sorted(hulls)
+    while queue and len(hulls) < config.max_split_parts:
+        label = queue.pop(0)
+        mine = np.flatnonzero(labels == label)
+        if len(mine) < 2 * config.min_points_per_part or _rise(hulls[label], cells, tops) <= config.split_rise_m:
+            continue
+        _, halves = kmeans2(points_O[mine], 2, minit="++", seed=config.seed)
+        if halves.min() == halves.max():
+            continue
+        new = int(labels.max()) + 1
+        labels[mine[halves == 1]] = new
+        hulls[label], hulls[new] = part(label), part(new)
+        queue += [label, new]
+    return list(hulls.values())
+
+
+def _seen_tops(points_O: np.ndarray, cell_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Centres (M, 2) of the xy cells holding seen points and the highest seen z in each (M,)."""
+    ij = np.floor(points_O[:, :2] / cell_m).astype(np.int64)
+    cells, inverse = np.unique(ij, axis=0, return_inverse=True)
+    tops = np.full(len(cells), -np.inf)
+    np.maximum.at(tops, inverse.ravel(), points_O[:, 2])
+    return (cells + 0.5) * cell_m, tops
+
+
+def _rise(hull: trimesh.Trimesh, cells: np.ndarray, tops: np.ndarray) -> float:
+    """How far the hull's upper surface rises above the highest seen point, over the seen cells whose
+    centres lie under the hull (0 when none does): space the cameras saw into, filled by the hull."""
+    normals, offsets = hull.face_normals, np.einsum("ij,ij->i", hull.face_normals, hull.triangles[:, 0])
+    up, down = normals[:, 2] > 1e-6, normals[:, 2] < -1e-6
+    # z where each facet's plane passes over the cell: the upper facets bound z from above, the lower from below
+    z = (offsets[None, :] - cells @ normals[:, :2].T) / np.where(np.abs(normals[:, 2]) > 1e-6, normals[:, 2], 1.0)
+    side = ~(up | down)
+    inside = np.all(cells @ normals[side, :2].T <= offsets[side] + 1e-9, axis=1)
+    top, bottom = z[:, up].min(axis=1), z[:, down].max(axis=1) if down.any() else np.full(len(cells), -np.inf)
+    under = inside & (top > bottom)
+    return float((top[under] - tops[under]).max()) if under.any() else 0.0
 
 
 def estimate_model(name: str, points_W: np.ndarray, support_z: float | None,
@@ -277,7 +329,7 @@ def estimate_model(name: str, points_W: np.ndarray, support_z: float | None,
     X_WO[:3, 3] = p_WO
     mesh = trimesh.util.concatenate(meshes)
     lo_O, hi_O = mesh.bounds
-    key = hashlib.sha1(points_O.tobytes() + config.shape.encode() + np.float64(support_z or np.nan).tobytes())
+    key = hashlib.sha1(points_O.tobytes() + repr(config).encode() + np.float64(support_z or np.nan).tobytes())
     return EstimatedModel(
         object_name=name, name=f"{name}_{key.hexdigest()[:12]}", parts=tuple(Part(m, density) for m in meshes),
         mesh=mesh, mass_kg=config.prior_mass_kg,
