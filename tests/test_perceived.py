@@ -9,7 +9,7 @@ from regrasp_tamp.assets.library import get_asset
 from regrasp_tamp.execution.reperception import first_look, look_again
 from regrasp_tamp.gripper import grasps_match
 from regrasp_tamp.placement import HeuristicSampler
-from regrasp_tamp.planner import solve_regrasp
+from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 from regrasp_tamp.scene import Grasp, Scene
 from regrasp_tamp.world import perceive_scene
 
@@ -63,10 +63,26 @@ def test_after_perception_the_planner_looks_up_no_asset_and_still_plans_the_teas
     monkeypatch.setattr(library, "_asset", no_lookup)
     with pytest.raises(AssertionError, match="looked up"):
         library.get_asset(scene.object("mug").asset)
-    plan = solve_regrasp(scene, clouds_W=look.clouds_W, X_WO=look.X_WO, time_limit=120.0)
+    physics = PlannerConfig().with_overrides(["world.physics_checks=true"])  # the estimates simulated too
+    plan = solve_regrasp(scene, clouds_W=look.clouds_W, X_WO=look.X_WO, time_limit=120.0, config=physics)
     assert plan.success, plan.reason
     assert plan.steps[-1].kind == "pick" and plan.steps[-1].object_name == scene.target_object
     assert grasps_match(plan.steps[-1].grasp, scene.target_grasp)
+
+
+def test_by_default_the_perceived_planner_simulates_nothing(teaser, monkeypatch):
+    """`world.physics_checks` off (the default): no physics oracle, in this process or the worker, is
+    asked anything while the teaser is planned from its clouds; the classifier judges alone."""
+    import regrasp_tamp.planner.certification as certification
+
+    def no_physics(*args, **kwargs):
+        raise AssertionError("the planner ran a physics check on the estimates")
+
+    for name in ("bullet_oracle", "drake_oracle", "in_worker", "tilt_verdicts"):
+        monkeypatch.setattr(certification, name, no_physics)
+    scene, look = teaser
+    plan = solve_regrasp(scene, clouds_W=look.clouds_W, X_WO=look.X_WO, time_limit=60.0)
+    assert plan.success, plan.reason
 
 
 def test_a_target_seen_too_little_fails_naming_it(teaser):

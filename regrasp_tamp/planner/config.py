@@ -96,6 +96,10 @@ class WorldConfig:
     # `world.EstimateConfig.split_rise_m`), up to `max_split_parts` parts; None: no splitting
     split_rise_m: float | None = None
     max_split_parts: int = 16
+    # Physics in the planner on the estimated shapes (`certification`, at the mass prior). Off: the paper's
+    # setting, the sampler's classifier the only stability judge; on the benchmark it plans more scenes,
+    # 4x faster, and executes as many (docs/world_model.md). With the true models `certification` decides.
+    physics_checks: bool = False
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),

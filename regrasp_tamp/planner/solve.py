@@ -3,7 +3,8 @@
 Knowledge: with `knowledge="perceived"` (the default) the planner's object models are estimated from
 the cameras' clouds alone (`world.perceive_scene`): collision geometry, settling, grasps, centres of
 mass, turn-over faces, seeds and any physics check all come from the estimates, and the search runs
-in the estimated object frames (the plan is handed back in the scene's). With `knowledge="models"`
+in the estimated object frames (the plan is handed back in the scene's); the planner's physics
+checks run only with `world.physics_checks` (off: the sampler's classifier judges stability alone). With `knowledge="models"`
 they are the library assets the scene names (the true models). The two differ only in where the
 `ObjectModel`s come from.
 
@@ -61,6 +62,8 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
     if knowledge not in KNOWLEDGE:
         raise ValueError(f"knowledge: '{knowledge}' is not one of {', '.join(KNOWLEDGE)}")
     config = config or PlannerConfig()
+    if knowledge == "perceived" and not config.world.physics_checks:
+        config = replace(config, certification=replace(config.certification, enabled=False))
     given, scene = scene, settled_scene(scene)  # `settle: true` objects where they come to rest
     start = time.perf_counter()
     deadline = start + time_limit
