@@ -232,13 +232,12 @@ def test_dry_streams_search_again_with_picks_farther_from_the_centre_of_mass():
     leads to a placement (the steel head, 2.6 cm tall, puts the fingers into the table near it), so
     the streams run dry; the planner then searches again with picks up to 5 cm away and plans with
     one. With the model's grasps too (the default) a nearer pick exists and the first search plans."""
-    from pathlib import Path
-
     from regrasp_tamp.gripper import axis_distance
+    from regrasp_tamp.paths import BENCH_SCENES_DIR
     from regrasp_tamp.placement import make_sampler
     from regrasp_tamp.planner import PlannerConfig
 
-    scene = Scene.from_yaml(Path(__file__).resolve().parents[1] / "benchmarks" / "scenes" / "bench_26.yaml")
+    scene = Scene.from_yaml(BENCH_SCENES_DIR / "bench_26.yaml")
     sampler = make_sampler("learned")
     cloud = PlannerConfig().with_overrides(["grasps.source=cloud", "grasps.fallback_table_clearance_m=null"])
     dry = solve_regrasp(scene, sampler=sampler, time_limit=60, knowledge="models",
