@@ -111,6 +111,9 @@ def test_interpenetrating_objects_are_refused(tabletop_path, tmp_path):
     path = _write(tmp_path, data)
     with pytest.raises(SceneError, match="'spoon' and 'bowl' interpenetrate|'bowl' and 'spoon' interpenetrate"):
         build_station(Scene.from_yaml(path), StationConfig(cameras=False))
+    # a simulator's state (a closed loop's stop) is what it is: built for the cameras, not judged
+    station = build_station(Scene.from_yaml(path), StationConfig(cameras=False, check_scene=False))
+    assert set(station.objects) == {"spoon", "bowl", "box"}
 
 
 def test_held_object_sits_between_the_fingers(teaser_path):
@@ -261,3 +264,17 @@ def test_the_teaser_still_plans_with_the_table_and_the_robot_moved(teaser_path):
         if step.kind == "place":
             X_TO = np.linalg.inv(scene.X_WT) @ step.X_WO
             assert np.all(np.abs(X_TO[:2, 3]) < np.asarray(scene.table_size_m) / 2) and X_TO[2, 3] > -0.003
+
+
+def test_resting_check_of_an_object_standing_on_a_line():
+    """The tipping test's footprint may be a line (a cylinder on its side): the centre of mass's
+    distance from that segment, not a crash."""
+    from regrasp_tamp.sim.resting import _outside_footprint
+
+    class Model:
+        p_OScm = np.array([0.0, 0.03, 0.05])
+
+    feet = np.array([[x, 0.0, 0.0] for x in np.linspace(-0.05, 0.05, 5)])
+    assert _outside_footprint(Model, np.eye(4), feet, 0.0) == pytest.approx(0.03)
+    Model.p_OScm = np.array([0.08, 0.0, 0.05])  # beyond the segment's end
+    assert _outside_footprint(Model, np.eye(4), feet, 0.0) == pytest.approx(0.03)

@@ -35,6 +35,7 @@ from regrasp_tamp.world import (
     estimate_model,
     estimate_scene,
     reestimate_pose,
+    relocalize_pose,
     support_height,
 )
 
@@ -257,6 +258,24 @@ def test_icp_recovers_a_move_from_a_new_view(bench):
         print(f"ICP: {mm:.2f} mm, {deg:.2f} deg off; fitness {tracked.fitness:.2f}, RMSE "
               f"{tracked.inlier_rmse_m * 1000:.1f} mm")
         assert mm <= 3.0 and deg <= 1.0 and tracked.fitness >= 0.9
+
+
+def test_an_object_moved_far_is_found_again_without_a_guess(bench):
+    """The hammer moved 14 cm and turned 150 deg (a fall or a roll no plan expected), seen again: ICP
+    from its old pose is refused, the search over the whole view finds it (`relocalize_pose`)."""
+    scene, X_WO_true, clouds_W = bench
+    objects = tuple(dataclasses.replace(o, X_WO=_moved(o.X_WO, [0.12, -0.08, 0.0], 150.0)) if o.name == "target"
+                    else o for o in scene.objects)
+    X_WO_true_new, clouds_new = observe_scene(dataclasses.replace(scene, objects=objects))
+    model = estimate_model("target", clouds_W["target"], 0.0)
+    X_WO_expected = X_WO_true_new["target"] @ np.linalg.inv(X_WO_true["target"]) @ model.X_WO
+    with pytest.raises(PerceptionError, match="moved too far from the guess"):
+        reestimate_pose(clouds_W["target"], model.X_WO, clouds_new["target"], model.X_WO, name="target")
+    found = relocalize_pose(clouds_W["target"], model.X_WO, clouds_new["target"], name="target")
+    mm, deg = _pose_error(X_WO_expected, found.X_WO)
+    assert mm <= 3.0 and deg <= 1.0 and found.fitness >= 0.9
+    with pytest.raises(PerceptionError, match="object 'target': its new view does not match .* from 312 orientations"):
+        relocalize_pose(clouds_W["target"], model.X_WO, clouds_new["box_2"], name="target")
 
 
 def test_icp_recovers_a_move_of_a_noisy_resampled_cloud(bench):

@@ -16,8 +16,10 @@ object's grasp after a pick, the arm's joint angles) becomes a new scene. Then, 
    the plan's later steps run unchanged (the objects where and as they assume).
 2. If that fails and the drift is beyond the target grasp's own tolerance (5 mm / 5 deg, or a
    support was pushed): *re-plan* from the state (the planner perceives it through the scene's
-   cameras), with the same target and target grasp; at most `max_replans` times.
-3. Otherwise, or when the re-plan finds nothing, the plan's remaining steps run as they are.
+   cameras), with the same target and target grasp; at most `max_replans` times. When the re-plan
+   finds nothing, the run fails with its reason (the plan's own steps would pick where the object
+   no longer is).
+3. Otherwise (a smaller drift, or no re-plan left), the plan's remaining steps run as they are.
 
 The run succeeds when the last segment ends with the target grasp.
 
@@ -48,6 +50,7 @@ from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 from regrasp_tamp.planner.motion_steps import MotionSteps
 from regrasp_tamp.planner.streams import StageTimer
 from regrasp_tamp.scene import Scene, SceneError
+from regrasp_tamp.sim.perception import observe_scene
 from regrasp_tamp.world import perceive_scene
 
 log = logging.getLogger(__name__)
@@ -174,8 +177,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
     origins, origin = [], "planned"
     while True:
         last = len(segments) + 1 == MAX_SEGMENTS or (not reaim and origins.count("re-planned") >= max_replans)
-        run = execute(plan, scene, seed=seed, config=dataclasses.replace(
-            watchful, stop_on_drift=not last, stop_after_each_step=perceiving and not last))
+        run = execute(plan, scene, seed=seed, config=dataclasses.replace(  # after a stop, `scene` is a simulated state
+            watchful, stop_on_drift=not last, stop_after_each_step=perceiving and not last, check_scene=not segments))
         segments.append((plan, run))
         origins.append(origin)
 
@@ -211,17 +214,17 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
             plan, origin = dataclasses.replace(plan, steps=rest), "continued"
             continue
         try:
-            replanned = solve_regrasp(look.scene if perceiving else scene, sampler=sampler, time_limit=time_limit,
-                                      seed=seed, config=planner, knowledge=knowledge,
-                                      clouds_W=look.clouds_W if perceiving else None,
-                                      X_WO=look.X_WO if perceiving else None)
+            if perceiving:
+                believed, clouds_W, X_WO = look.scene, look.clouds_W, look.X_WO
+            else:
+                believed, (X_WO, clouds_W) = scene, observe_scene(scene, check_scene=False)
+            replanned = solve_regrasp(believed, sampler=sampler, time_limit=time_limit, seed=seed, config=planner,
+                                      knowledge=knowledge, clouds_W=clouds_W, X_WO=X_WO)
         except (SceneError, ValueError) as err:
             return outcome(False, f"after '{why}', the state could not be re-planned from: {err}")
-        if replanned.success:
-            plan, origin = replanned, "re-planned"
-        else:  # the plan's own steps may still get there (the final grasp's tolerance decides)
-            log.info("after '%s', re-planning failed (%s): the plan goes on as it is", why, replanned.reason)
-            plan, origin = dataclasses.replace(plan, steps=rest), "continued"
+        if not replanned.success:  # its own steps would pick where the object is not
+            return outcome(False, f"after '{why}', re-planning found nothing: {replanned.reason}")
+        plan, origin = replanned, "re-planned"
 
 
 def _reaimed_as_seen(rest: tuple[Step, ...], look: Look, planner: PlannerConfig) -> tuple[Step, ...] | None:

@@ -79,6 +79,7 @@ class ExecutionConfig:
     stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
     stop_on_drift: bool = False  # stop after a step that went off plan (for re-planning, see closed_loop)
     stop_after_each_step: bool = False  # stop after every step but the last (to look again, see closed_loop)
+    check_scene: bool = True  # refuse a start with objects inside each other (off for a simulator's state)
 
 
 @dataclass(frozen=True)
@@ -289,7 +290,7 @@ def build_execution_diagram(plan: Plan, scene: Scene, config: ExecutionConfig,
                             meshcat: Meshcat | None = None) -> tuple[Diagram, Station, _Timeline]:
     """The station, its arm and gripper controllers and the plan's commands, as one diagram."""
     station = build_station(scene, StationConfig(time_step=config.time_step_s, contact_model=config.contact_model,
-                                                 cameras=False))  # without extra systems: all ports exported
+                                                 cameras=False, check_scene=config.check_scene))  # without extra systems: all ports exported
     timeline = _timeline(plan, scene, config)
     plant = station.plant
     builder = DiagramBuilder()

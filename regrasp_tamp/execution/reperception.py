@@ -5,7 +5,8 @@ from the simulator: the robot knows its joint angles (so the hand's pose X_WG) a
 far apart its fingers are; where the objects are it learns from the cameras. Each object's pose is
 tracked by ICP (`world.reestimate_pose`) from its last view (cloud and pose) onto the new view,
 starting from where the plan expects it (a mug, nearly symmetric about z, can only be tracked from a
-good guess: docs/world_model.md). The held object's grasp is its tracked pose seen from the hand.
+good guess: docs/world_model.md); one that is not found there (it fell or rolled away) is searched for
+in its whole new view (`world.relocalize_pose`). The held object's grasp is its tracked pose seen from the hand.
 
 Frames: W world; O each object's frame as the scene gives it (the run keeps it throughout).
 The simulator's state is used only to render what the cameras see.
@@ -23,8 +24,8 @@ from regrasp_tamp.gripper import X_OG_from_grasp, grasp_from_X_OG
 from regrasp_tamp.plan import Step
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.perception import observe_objects
-from regrasp_tamp.sim.station import build_station
-from regrasp_tamp.world import PerceptionError, reestimate_pose
+from regrasp_tamp.sim.station import StationConfig, build_station
+from regrasp_tamp.world import PerceptionError, reestimate_pose, relocalize_pose
 
 log = logging.getLogger(__name__)
 
@@ -42,10 +43,11 @@ class Look:
     lost: dict[str, str]
 
 
-def _view(state: Scene) -> tuple[dict[str, np.ndarray], np.ndarray, dict[str, np.ndarray]]:
+def _view(state: Scene, check_scene: bool) -> tuple[dict[str, np.ndarray], np.ndarray, dict[str, np.ndarray]]:
     """The cameras' clouds of `state` (the world), the hand's pose X_WG from the arm's joint angles,
-    and the objects' poses (which only the first look, of the scene as given, may take as known)."""
-    station = build_station(state)
+    and the objects' poses (which only the first look, of the scene as given, may take as known).
+    `check_scene`: refuse interpenetrating objects (the scene as given; not a simulator's state)."""
+    station = build_station(state, StationConfig(check_scene=check_scene))
     context = station.diagram.CreateDefaultContext()
     plant_context = station.plant.GetMyContextFromRoot(context)
     X_WG = station.plant.CalcRelativeTransform(plant_context, station.plant.world_frame(),
@@ -57,7 +59,7 @@ def _view(state: Scene) -> tuple[dict[str, np.ndarray], np.ndarray, dict[str, np
 
 def first_look(scene: Scene) -> Look:
     """The scene as given (its poses are the task's statement, as for the planner)."""
-    clouds_W, _, X_WO = _view(scene)
+    clouds_W, _, X_WO = _view(scene, check_scene=True)
     return Look(scene, clouds_W, X_WO, {})
 
 
@@ -76,15 +78,14 @@ def look_again(world: Scene, previous: Look, steps: tuple[Step, ...], held_width
     """The state after `steps` were executed, from a new view of `world` (the real state, rendered
     only). `held_width_m`: the fingers' opening when the last step was a pick that holds its object
     (None: the hand is empty). Raises `PerceptionError` when the target or the held object is lost."""
-    clouds_W, X_WG, _ = _view(world)
+    clouds_W, X_WG, _ = _view(world, check_scene=False)
     expected = expected_poses(previous, steps, X_WG)
     held = steps[-1].object_name if steps and steps[-1].kind == "pick" and held_width_m is not None else None
     X_WO, lost = {}, {}
     for obj in previous.scene.objects:
         name = obj.name
         try:
-            X_WO[name] = reestimate_pose(previous.clouds_W[name], previous.X_WO[name], clouds_W[name],
-                                         expected[name], name=name).X_WO
+            X_WO[name] = _tracked(name, previous, clouds_W[name], expected[name])
         except PerceptionError as err:
             if name in (world.target_object, held):
                 raise PerceptionError(f"lost track of '{name}' after {steps[-1].describe()}: {err}") from None
@@ -99,6 +100,29 @@ def look_again(world: Scene, previous: Look, steps: tuple[Step, ...], held_width
             objects.append(replace(obj, X_WO=X_WO[obj.name], grasp=None))
     belief = replace(previous.scene, objects=tuple(objects), q0=world.q0, source=f"{world.source} (as seen)")
     return Look(belief, clouds_W, X_WO, lost)
+
+
+SURE_FITNESS = 0.9  # a fit from the plan's guess explaining less of either view is checked against a search
+SEARCH_MARGIN = 0.05  # the search's fit replaces the guess's only when this much better (symmetric shapes tie)
+
+
+def _tracked(name: str, previous: Look, new_points_W: np.ndarray, X_expected: np.ndarray) -> np.ndarray:
+    """`name`'s pose X_WO in the new view: ICP from where the plan expects it; when that fails or
+    fits loosely (the object fell or rolled away, and ICP found a wrong pose that half overlaps), also
+    searched for without a guess (`relocalize_pose`), the better fit kept."""
+    args = previous.clouds_W[name], previous.X_WO[name], new_points_W
+    try:
+        local = reestimate_pose(*args, X_expected, name=name)
+    except PerceptionError as err:
+        log.info("%s: searching the whole view", err)
+        return relocalize_pose(*args, name=name).X_WO
+    if local.fitness >= SURE_FITNESS:
+        return local.X_WO
+    try:
+        found = relocalize_pose(*args, name=name)
+    except PerceptionError:
+        return local.X_WO
+    return found.X_WO if found.fitness > local.fitness + SEARCH_MARGIN else local.X_WO
 
 
 def seen_drift(look: Look, previous: Look, steps: tuple[Step, ...]) -> tuple[float, float, float, float]:

@@ -105,13 +105,15 @@ def observe_objects(station, context, config: PerceptionConfig | None = None,
     return segmented_point_clouds(render_cameras(station, context), station.body_to_object(), config, rng)
 
 
-def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None) -> tuple[dict, dict]:
+def observe_scene(scene, clouds_W: dict[str, np.ndarray] | None = None, *,
+                  check_scene: bool = True) -> tuple[dict, dict]:
     """Each object's pose X_WO in the scene (held ones: in the hand) and its partial cloud in W
     (`clouds_W` if given, else rendered from the scene's cameras; a cloud may be small or empty where
-    the cameras see little of an object: the planner decides what it can do with it)."""
-    from regrasp_tamp.sim.station import build_station
+    the cameras see little of an object: the planner decides what it can do with it). `check_scene`
+    False: a simulator's state, not checked for interpenetration (`StationConfig.check_scene`)."""
+    from regrasp_tamp.sim.station import StationConfig, build_station
 
-    station = build_station(scene)
+    station = build_station(scene, StationConfig(check_scene=check_scene))
     context = station.diagram.CreateDefaultContext()
     plant_context = station.plant.GetMyContextFromRoot(context)
     observed = {name: station.plant.EvalBodyPoseInWorld(plant_context, station.object_body(name)).GetAsMatrix4()

@@ -128,7 +128,7 @@ def _outside_footprint(model, X_WO: np.ndarray, vertices_W: np.ndarray, table_z:
     except QhullError:  # on a line or a point
         segment = feet - feet.mean(axis=0)
         axis = np.linalg.svd(segment, full_matrices=False)[2][0]
-        t = np.clip((p_WScm[:2] - feet.mean(axis=0)) @ axis, segment @ axis.min(), (segment @ axis).max())
+        t = np.clip((p_WScm[:2] - feet.mean(axis=0)) @ axis, (segment @ axis).min(), (segment @ axis).max())
         return float(np.linalg.norm(p_WScm[:2] - (feet.mean(axis=0) + t * axis)))
     signed = hull.equations[:, :2] @ p_WScm[:2] + hull.equations[:, 2]  # <= 0 inside every edge
     if np.all(signed <= 0):

@@ -57,6 +57,9 @@ class StationConfig:
     discrete_contact_approximation: str = "lagged"
     cameras: bool = True
     gripper_opening_m: float = GRIPPER_MAX_OPENING_M
+    # Refuse objects that start inside each other or not at rest (bad input). Off for a simulator's
+    # state (a closed loop's), where compliant contacts overlap by millimetres and objects may move.
+    check_scene: bool = True
 
 
 @dataclass
@@ -198,7 +201,7 @@ def build_station(scene: Scene, config: StationConfig | None = None, meshcat: Me
         MeshcatVisualizer.AddToBuilder(robot_builder.builder(), scene_graph, meshcat,
                                        MeshcatVisualizerParams(role=Role.kIllustration, prefix="station"))
     station = Station(scene, robot_builder.Build(), arm, gripper, objects, cameras, specs)
-    if models is None:
+    if models is None and config.check_scene:
         _check_no_interpenetration(station)
         check_resting(station, plant.GetModelInstanceByName(TABLE_MODEL))  # none floats or tips off its support
     return station

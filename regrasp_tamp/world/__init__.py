@@ -2,8 +2,8 @@
 
 For planning without the true models (`knowledge="perceived"`): each object's shape, centre of mass and a stated prior
 mass are estimated from its cloud fused from all cameras (`estimate_model`, `estimate_scene`), and after
-a move its pose is estimated again from a new view by ICP (`reestimate_pose`), never read from the
-simulator; `perceive_scene` writes a scene again in the estimated frames for the planner. Nothing here
+a move its pose is estimated again from a new view by ICP (`reestimate_pose`, from a guess;
+`relocalize_pose`, without one), never read from the simulator; `perceive_scene` writes a scene again in the estimated frames for the planner. Nothing here
 looks up the asset library: an `EstimatedModel` is an `ObjectModel` (name, parts, mesh, p_OScm,
 I_SScm_O, mass_kg, extents_m, colour, cache_folder), plus the pose X_WO of its frame when it was seen.
 
@@ -17,10 +17,10 @@ from regrasp_tamp.world.errors import PerceptionError
 from regrasp_tamp.world.estimate import SHAPES, EstimateConfig, EstimatedModel, clean_cloud, estimate_model
 from regrasp_tamp.world.perceived_scene import PerceivedScene, perceive_scene
 from regrasp_tamp.world.scene_model import TABLE_Z, estimate_objects, estimate_scene, support_height
-from regrasp_tamp.world.tracking import TrackedPose, TrackingConfig, reestimate_pose
+from regrasp_tamp.world.tracking import TrackedPose, TrackingConfig, reestimate_pose, relocalize_pose
 
 __all__ = [
     "SHAPES", "TABLE_Z", "EstimateConfig", "EstimatedModel", "PerceivedScene", "PerceptionError", "TrackedPose",
     "TrackingConfig", "clean_cloud", "estimate_model", "estimate_objects", "estimate_scene", "perceive_scene",
-    "reestimate_pose", "support_height",
+    "reestimate_pose", "relocalize_pose", "support_height",
 ]
