@@ -168,6 +168,20 @@ def test_refine_scores_given_poses_and_cem_never_lowers_them(small_sampler):
     assert np.all(unjudged.scores == 1.0)
 
 
+def test_score_judges_poses_where_they_are(small_sampler):
+    """`score` is the classifier (and clearance) on the very poses given, in their order: what
+    `refine` without CEM gives for them, with the same seed; a baseline's is 1."""
+    obj, sup = clouds()
+    poses = RandomSampler().sample(obj, sup, num_samples=12, seed=1).poses
+    scores = small_sampler.score(obj, sup, poses, seed=2)
+    plain = small_sampler.with_cem(CEMConfig(iterations=0)).refine(obj, sup, poses, threshold=-1.0, seed=2)
+    np.testing.assert_allclose(scores, plain.all_scores, atol=1e-6)
+    sunk = poses[:1].copy()
+    sunk[0, 2, 3] -= 0.05
+    assert small_sampler.score(obj, sup, sunk)[0] == 0.0
+    assert np.all(RandomSampler().score(obj, sup, poses) == 1.0)
+
+
 def test_heightmap_measures_depth_below_the_seen_top_surface_only():
     rng = np.random.default_rng(0)
     xy = rng.uniform(-0.1, 0.1, (2000, 2))

@@ -15,7 +15,12 @@ from regrasp_tamp.placement.sampler import PlacementSamples, check_clouds, check
 
 
 class _Unjudged:
-    """`refine` for a sampler without a classifier."""
+    """`refine` and `score` for a sampler without a classifier."""
+
+    def score(self, object_points, support_points, poses, seed: int = 0) -> np.ndarray:
+        """Score 1 for every given pose (a baseline has no judge)."""
+        check_clouds(object_points, support_points)
+        return np.ones(len(check_poses(poses)))
 
     def refine(self, object_points, support_points, poses, threshold: float = 0.8,
                seed: int = 0) -> PlacementSamples:

@@ -208,11 +208,26 @@ class PlacementSampler:
         finally:
             torch.set_num_threads(previous)
 
-    @torch.no_grad()
-    def _judged(self, obj, sup, c_o, c_s, T: torch.Tensor, threshold: float, rng, generator,
-                timings: dict) -> PlacementSamples:
-        """Poses T (K, 4, 4) between the clouds centred at c_o and c_s, classified and refined by CEM."""
-        start = time.perf_counter()
+    def score(self, object_points, support_points, poses, seed: int = 0) -> np.ndarray:
+        """The classifier's score (with the clearance check) of each pose as it is (`poses` (K, 4, 4)
+        in W, as `refine` takes them), not refined: for placements made elsewhere and moved since
+        (settled into contact, turned), judged where they will be."""
+        previous = torch.get_num_threads()
+        torch.set_num_threads(self.threads)
+        try:
+            obj, sup = check_clouds(object_points, support_points)
+            poses = check_poses(poses)
+            c_o, c_s = cloud_centre(obj), cloud_centre(sup)
+            T = torch.from_numpy(translation(-c_s)[None] @ poses @ translation(c_o)[None]).float()
+            with torch.no_grad():
+                score, _ = self._scorer(obj, sup, c_o, c_s, np.random.default_rng(seed))
+                return score(T).double().numpy()
+        finally:
+            torch.set_num_threads(previous)
+
+    def _scorer(self, obj, sup, c_o, c_s, rng):
+        """The score of poses T (K, 4, 4) between the clouds centred at c_o and c_s (a torch function), and
+        the object cloud it classifies (resampled, centred)."""
         cc = self.classifier.config
         obj_c = torch.from_numpy(np.asarray(resample(obj, cc.num_object_points, rng) - c_o, dtype=np.float32))
         sup_c = torch.from_numpy(np.asarray(resample(sup, cc.num_support_points, rng) - c_s, dtype=np.float32))
@@ -232,6 +247,14 @@ class PlacementSampler:
             clear = heightmap.depth(transform_points(poses, obj_h.expand(n, -1, -1))) <= max_depth
             return torch.where(clear, s, torch.zeros_like(s))
 
+        return score, obj_c
+
+    @torch.no_grad()
+    def _judged(self, obj, sup, c_o, c_s, T: torch.Tensor, threshold: float, rng, generator,
+                timings: dict) -> PlacementSamples:
+        """Poses T (K, 4, 4) between the clouds centred at c_o and c_s, classified and refined by CEM."""
+        start = time.perf_counter()
+        score, obj_c = self._scorer(obj, sup, c_o, c_s, rng)
         scores = score(T)
         timings["classify"] = time.perf_counter() - start
         start = time.perf_counter()

@@ -68,6 +68,9 @@ class PlacementQueryConfig:
     table_spots_xy: tuple[tuple[float, float], ...] = ((0.45, 0.22), (0.45, -0.22), (0.32, 0.0), (0.58, 0.05))
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (`views`)
+    # With no physics in the planner (`certification.enabled` false), the sampler's classifier judges every
+    # candidate where it will be (settled into contact, turned, from a face or a seed) against `threshold`.
+    judge_final: bool = True
 
     def __post_init__(self):
         _require("placements", num_samples=(_count(self.num_samples, 1), "an integer >= 1"),

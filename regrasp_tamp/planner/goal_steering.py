@@ -77,7 +77,8 @@ class Proposals(Protocol):
     def sampled(self, mover: str, X_view: np.ndarray, support: Support, cloud_or_xy: np.ndarray
                 ) -> list[Placement]: ...
 
-    def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]: ...
+    def candidates(self, node: Node, mover: str, sampled: list[Placement], support: Support,
+                   cloud_or_xy: np.ndarray) -> list[Placement]: ...
 
     def goal_operation(self, node: Node) -> GraspOperation | None: ...
 
@@ -118,23 +119,24 @@ class GoalSteering:
             if support.is_table:
                 continue
             sampled = [p for X_view in views for p in proposals.sampled(target, X_view, support, cloud)]
-            found = self._goals_among(root, sampled, limit)
+            found = self._goals_among(root, sampled, limit, support, cloud)
             if not found:  # seeds only where the sampler's proposals hold no goal
                 orientations = [X[:3, :3] for X in views[1:]]
                 X_now = world_pose(root, target, self.placements.observed)
                 seeds = self.seeded(root, target, X_now, self.target_grasp, orientations, support, cloud)
-                found = self._goals_among(root, seeds, limit)
+                found = self._goals_among(root, seeds, limit, support, cloud)
             self._goals += found
         self.bridges = self._bridge_grasps(root, self._goals)
         return self._goals
 
-    def _goals_among(self, root: Node, sampled: list[Placement], limit: int) -> list[Placement]:
+    def _goals_among(self, root: Node, sampled: list[Placement], limit: int, support: Support,
+                     cloud: np.ndarray) -> list[Placement]:
         """Up to `limit` goals among the `sampled` placements of the target (certified; at most 3 x
         `limit` certified), the candidates whose target-grasp screen passes first. Only those that
         are goals are asked whether they `recovers` from every tilt (most certified ones are not; the
         goals steer the search, so a goal that a later tilt topples must not take a place among them)."""
         found, certified = [], 0
-        candidates = self.proposals.candidates(root, self.target, sampled)
+        candidates = self.proposals.candidates(root, self.target, sampled, support, cloud)
         screened = self._screened(root, self.target, self.target_grasp, candidates)
         for placement, ahead in zip(screened, screened[1:] + [None]):
             if len(found) >= limit or certified >= 3 * limit:

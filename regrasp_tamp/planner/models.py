@@ -28,5 +28,8 @@ class Sampler(Protocol):
     def refine(self, object_points: np.ndarray, support_points: np.ndarray, poses: np.ndarray, *,
                threshold: float, seed: int) -> Samples: ...
 
+    def score(self, object_points: np.ndarray, support_points: np.ndarray, poses: np.ndarray, *,
+              seed: int) -> np.ndarray: ...
+
 
 __all__ = ["ObjectModel", "Sampler", "Samples"]

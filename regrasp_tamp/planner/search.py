@@ -193,7 +193,7 @@ class RegraspSearch:
                                          node.held_grasp, [X[:3, :3] for X in views[1:]], support, cloud_or_xy,
                                          placing=True)
         taken = 0
-        candidates = self.candidates(node, mover, sampled)
+        candidates = self.candidates(node, mover, sampled, support, cloud_or_xy)
         if mover == self.target:
             candidates = self.goals.goals_on(node, support) + candidates
         for ranked, ahead in zip(candidates, candidates[1:] + [None]):
@@ -266,9 +266,11 @@ class RegraspSearch:
             self._resting[name] = [X[:3, :3] for X in resting_faces(points_O, self.config.placements.resting_views)]
         return self._resting[name]
 
-    def candidates(self, node: Node, mover: str, sampled: list[Placement]) -> list[Placement]:
+    def candidates(self, node: Node, mover: str, sampled: list[Placement], support: Support,
+                   cloud_or_xy: np.ndarray) -> list[Placement]:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
-        about z_W as well, ranked by the `constraining_grasps` whose screen fails (the most binding
+        about z_W as well; with no physics in the planner, only those the sampler scores at least its
+        threshold there (`judged`); ranked by the `constraining_grasps` whose screen fails (the most binding
         first; the target grasp counts as failing on a table face the face graph rules out,
         `on_non_goal_face`), then (for the target, when no resting face leads to a goal) by whether a
         grasp that puts it down at a goal on a support can take it there (`GoalSteering`), then by how
@@ -285,6 +287,7 @@ class RegraspSearch:
                                   else 1)
                 out += [Placement(mover, placement.support, X, placement.score)
                         for X in settle_all(model, turns, others, table_z) if X is not None]
+        out = self.judged(node, mover, out, support, cloud_or_xy)
         grasps = self.constraining_grasps(node, mover)
         if not grasps or not out:
             return out
@@ -299,6 +302,22 @@ class RegraspSearch:
             bridges = self.goals.bridges_to_goal(node, out)
         order = sorted(range(len(out)), key=lambda k: (*fails[k], not bridges[k], to_goal[k], -out[k].score))
         return [out[k] for k in order]
+
+    def judged(self, node: Node, mover: str, placements: list[Placement], support: Support,
+               cloud_or_xy: np.ndarray) -> list[Placement]:
+        """With no physics in the planner (`certification.enabled` false) and `placements.judge_final`:
+        `placements` rescored by the sampler where they are (its classifier is then the only stability
+        judge, and settling or turning a proposal moves it from where it was scored), those under the
+        threshold dropped. Otherwise `placements` as they are."""
+        queries = self.config.placements
+        if self.config.certification.enabled or not queries.judge_final or not placements:
+            return placements
+        cloud_W = table_patch(np.asarray(cloud_or_xy), float(self.scene.X_WT[2, 3])) if support.is_table \
+            else cloud_or_xy
+        X_now = world_pose(node, mover, self.placements.observed)
+        scores = self.placements.scores(mover, X_now, cloud_W, [p.X_WO for p in placements])
+        return [Placement(p.object_name, p.support, p.X_WO, float(s)) for p, s in zip(placements, scores)
+                if s >= queries.threshold]
 
     def _target_extra_grasps(self, node: Node, mover: str, X_WO: np.ndarray, grasps: list[Grasp],
                              taken: list[int]) -> list[int]:

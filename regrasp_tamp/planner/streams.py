@@ -121,6 +121,20 @@ class PlacementStream:
         return [Placement(object_name, support, T @ X_WO_now, float(s))
                 for T, s in zip(self._to_W(out.poses), out.scores)]
 
+    def scores(self, object_name: str, X_WO_now: np.ndarray, support_cloud_W: np.ndarray,
+               candidates_X_WO: list[np.ndarray]) -> np.ndarray:
+        """The sampler's score of `object_name` (now at X_WO_now) at each of `candidates_X_WO` on the
+        support whose cloud is given (W), as they are (`Sampler.score`)."""
+        if not candidates_X_WO:
+            return np.zeros(0)
+        with self.timer.time("placement_check"):
+            X_now_inv = np.linalg.inv(X_WO_now)
+            poses = np.array([X @ X_now_inv for X in candidates_X_WO])
+            if self.X_WB is not None:
+                poses = self.X_BW @ poses @ self.X_WB
+            return self.sampler.score(self._in_B(self.cloud_at(object_name, X_WO_now)), self._in_B(support_cloud_W),
+                                      poses, seed=self.seed)
+
     def _in_B(self, points_W: np.ndarray) -> np.ndarray:
         return points_W if self.X_WB is None else points_W @ self.X_BW[:3, :3].T + self.X_BW[:3, 3]
 
