@@ -36,7 +36,15 @@ from regrasp_tamp.paths import SCENES_DIR
 from regrasp_tamp.scene import Scene
 from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects, observe_scene
 from regrasp_tamp.sim.station import build_station
-from regrasp_tamp.world import SHAPES, EstimateConfig, PerceptionError, estimate_model, reestimate_pose, support_height
+from regrasp_tamp.world import (
+    SHAPES,
+    EstimateConfig,
+    PerceptionError,
+    estimate_model,
+    reestimate_pose,
+    relocalize_pose,
+    support_height,
+)
 
 
 def _inside_any(points: np.ndarray, meshes) -> np.ndarray:
@@ -147,6 +155,41 @@ def track_moves(scene: Scene, dp=MOVE_DP, yaw_deg: float = 20.0) -> None:
                     print(f"{a} against {b}'s view: NOT refused")
                 except PerceptionError as err:
                     print(f"{a} against {b}'s view: refused: {err}")
+                try:
+                    relocalize_pose(clouds_W[a], models[a].X_WO, clouds_W[b], name=a)
+                    print(f"{a} searched for in {b}'s view: NOT refused")
+                except PerceptionError as err:
+                    print(f"{a} searched for in {b}'s view: refused: {err}")
+
+
+FAR_MOVES = {"target": ([0.12, -0.08, 0.0], 150.0), "box_2": ([0.05, 0.10, 0.0], -100.0),
+             "mug_1": ([-0.10, 0.05, 0.0], 60.0)}  # bench_00's objects, moved as no plan would move them
+
+
+def find_far_moves(scene: Scene) -> None:
+    """Each object moved far (`FAR_MOVES`, as after a fall or a roll), rendered again, tracked from its
+    old pose (`reestimate_pose`) and searched for without a guess (`relocalize_pose`)."""
+    X_WO_true, clouds_W = observe_scene(scene)
+    for name, (dp, yaw_deg) in FAR_MOVES.items():
+        model = estimate_model(name, clouds_W[name], 0.0)
+        moved = tuple(dataclasses.replace(o, X_WO=_turned(o.X_WO, dp, yaw_deg)) if o.name == name else o
+                      for o in scene.objects)
+        X_WO_new, clouds_new = observe_scene(dataclasses.replace(scene, objects=moved), check_scene=False)
+        expected = X_WO_new[name] @ np.linalg.inv(X_WO_true[name]) @ model.X_WO
+        for label in ("ICP from the old pose", "search, no guess"):
+            start = time.perf_counter()
+            try:
+                if label == "search, no guess":
+                    found = relocalize_pose(clouds_W[name], model.X_WO, clouds_new[name], name=name)
+                else:
+                    found = reestimate_pose(clouds_W[name], model.X_WO, clouds_new[name], model.X_WO, name=name)
+            except PerceptionError as err:
+                print(f"{name:8s} {label:22s} refused ({str(err)[:90]}...)")
+                continue
+            E = np.linalg.inv(expected) @ found.X_WO
+            print(f"{name:8s} {label:22s} {1000 * np.linalg.norm(E[:3, 3]):6.2f} mm "
+                  f"{np.degrees(Rotation.from_matrix(E[:3, :3]).magnitude()):6.2f} deg  fitness {found.fitness:.2f}  "
+                  f"{time.perf_counter() - start:.2f} s")
 
 
 def summary(rows: list[dict]) -> dict:
@@ -183,6 +226,7 @@ def main() -> None:
     args = parser.parse_args()
     if args.icp:
         track_moves(Scene.from_yaml(BENCH_SCENES_DIR / "bench_00.yaml"))
+        find_far_moves(Scene.from_yaml(BENCH_SCENES_DIR / "bench_00.yaml"))
         return
     options = {}
     for item in args.estimate:

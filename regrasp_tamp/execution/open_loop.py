@@ -289,8 +289,9 @@ def _arm_control_plant(station: Station) -> MultibodyPlant:
 def build_execution_diagram(plan: Plan, scene: Scene, config: ExecutionConfig,
                             meshcat: Meshcat | None = None) -> tuple[Diagram, Station, _Timeline]:
     """The station, its arm and gripper controllers and the plan's commands, as one diagram."""
-    station = build_station(scene, StationConfig(time_step=config.time_step_s, contact_model=config.contact_model,
-                                                 cameras=False, check_scene=config.check_scene))  # without extra systems: all ports exported
+    station = build_station(scene, StationConfig(  # without extra systems: all ports exported
+        time_step=config.time_step_s, contact_model=config.contact_model, cameras=False,
+        check_scene=config.check_scene))
     timeline = _timeline(plan, scene, config)
     plant = station.plant
     builder = DiagramBuilder()

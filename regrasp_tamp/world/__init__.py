@@ -1,11 +1,12 @@
 """The perceived world model: object models from the cameras' segmented partial clouds alone.
 
-For planning without the true models (`knowledge="perceived"`): each object's shape, centre of mass and a stated prior
-mass are estimated from its cloud fused from all cameras (`estimate_model`, `estimate_scene`), and after
-a move its pose is estimated again from a new view by ICP (`reestimate_pose`, from a guess;
-`relocalize_pose`, without one), never read from the simulator; `perceive_scene` writes a scene again in the estimated frames for the planner. Nothing here
-looks up the asset library: an `EstimatedModel` is an `ObjectModel` (name, parts, mesh, p_OScm,
-I_SScm_O, mass_kg, extents_m, colour, cache_folder), plus the pose X_WO of its frame when it was seen.
+For planning without the true models (`knowledge="perceived"`): each object's shape, centre of
+mass and a stated prior mass are estimated from its cloud fused from all cameras (`estimate_model`,
+`estimate_scene`), and after a move its pose is estimated again from a new view by ICP
+(`reestimate_pose`, from a guess; `relocalize_pose`, without one), never read from the simulator;
+`perceive_scene` writes a scene again in the estimated frames for the planner. Nothing here looks
+up the asset library: an `EstimatedModel` is an `ObjectModel` (name, parts, mesh, p_OScm, I_SScm_O,
+mass_kg, extents_m, colour, cache_folder), plus the pose X_WO of its frame when it was seen.
 
 Frames: W world (z up, z = 0 on the table top); clouds are in W. O the estimated object frame, following
 the asset library's convention at observation time: axes parallel to W, origin at the centre of the
