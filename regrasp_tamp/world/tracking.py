@@ -38,6 +38,10 @@ class TrackingConfig:
     global_yaws: int = 12
     coarse_points: int = 256
     refine_best: int = 6
+    # An object found by the search has often fallen over and shows sides its previous view never saw,
+    # so less of either view is explained than after a planned move; swapping two objects' views of
+    # bench_00 explains at most 19 % (benchmarks/world_model_errors.py --icp).
+    search_min_fitness: float = 0.35
 
 
 @dataclass(frozen=True)
@@ -125,7 +129,8 @@ def relocalize_pose(previous_points_W: np.ndarray, X_WO_previous: np.ndarray, ne
     every stage, and the best of those is judged as in `reestimate_pose`.
 
     A shape symmetric under some turn (a mug about its axis, a flat spatula flipped) is found in one
-    of its equivalent poses. Raises `PerceptionError` naming the object when no start fits."""
+    of its equivalent poses. Accepted from `search_min_fitness` explained (a fallen object shows new
+    sides); raises `PerceptionError` naming the object when no start fits that well."""
     config = config or TrackingConfig()
     source, target = _prepared(name, previous_points_W, X_WO_previous, new_points_W, config)
     coarse_source = _thinned(source, config.coarse_points)
@@ -150,7 +155,7 @@ def relocalize_pose(previous_points_W: np.ndarray, X_WO_previous: np.ndarray, ne
         if best is None or fit[0] > best[1][0]:
             best = (X, fit)
     return _judged(name, source, target, best[0], config, f"ICP from {len(scored)} orientations",
-                   "another object, or hidden?")
+                   "another object, or hidden?", config.search_min_fitness)
 
 
 def _thinned(cloud: o3d.geometry.PointCloud, points: int) -> o3d.geometry.PointCloud:
@@ -194,16 +199,19 @@ def _fit(source, target, X_WO: np.ndarray, inlier_m: float) -> tuple[float, floa
     return min(fitness_previous, fitness_new), rmse, fitness_previous, fitness_new
 
 
-def _judged(name: str, source, target, X_WO: np.ndarray, config: TrackingConfig, how: str, hint: str) -> TrackedPose:
-    """The fit at X_WO as a `TrackedPose`, or `PerceptionError` when it is too poor (`TrackingConfig`)."""
+def _judged(name: str, source, target, X_WO: np.ndarray, config: TrackingConfig, how: str, hint: str,
+            min_fitness: float | None = None) -> TrackedPose:
+    """The fit at X_WO as a `TrackedPose`, or `PerceptionError` when it is too poor (`TrackingConfig`;
+    `min_fitness` default `config.min_fitness`)."""
+    min_fitness = config.min_fitness if min_fitness is None else min_fitness
     inlier_m = _inlier_distance(source, target, config)
     fitness, rmse, fitness_previous, fitness_new = _fit(source, target, X_WO, inlier_m)
     max_rmse = config.max_rmse_fraction * inlier_m
-    if fitness < config.min_fitness or rmse > max_rmse:
+    if fitness < min_fitness or rmse > max_rmse:
         raise PerceptionError(
             f"object '{name}': its new view does not match its previous one ({how}: "
             f"{fitness_previous:.0%} of the previous and {fitness_new:.0%} of the new points within "
-            f"{inlier_m * 1000:.1f} mm, needs {config.min_fitness:.0%}; inlier RMSE {rmse * 1000:.1f} mm, at most "
+            f"{inlier_m * 1000:.1f} mm, needs {min_fitness:.0%}; inlier RMSE {rmse * 1000:.1f} mm, at most "
             f"{max_rmse * 1000:.1f} mm): {hint}")
     return TrackedPose(X_WO, fitness, rmse, fitness_previous, fitness_new, inlier_m)
 
