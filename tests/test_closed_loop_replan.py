@@ -70,3 +70,25 @@ def test_a_drift_beyond_the_target_grasps_tolerance_is_replanned_from_the_state_
     assert lines[0] == "executed (0 re-aimed picks or places, 1 re-plans)"
     assert lines[1].startswith(" segment 1 (planned): 3 steps, 2 run, drifted: placement of spoon on box")
     assert lines[2] == " segment 2 (re-planned): 1 steps, 1 run"
+
+
+def test_a_replan_that_finds_nothing_ends_the_run_with_its_reason(drifting, monkeypatch):
+    """After a drift beyond the tolerance, the plan's own steps would pick where the spoon no longer
+    is: when the re-plan finds nothing (here: a planner that fails, with its reason), the run stops
+    and says why."""
+    import regrasp_tamp.execution.closed_loop as closed_loop
+
+    scene, plan = drifting
+    asked = []
+
+    def failing(state, **kwargs):
+        asked.append(state)
+        return Plan(state.name, False, reason="the streams ran dry")
+
+    monkeypatch.setattr(closed_loop, "solve_regrasp", failing)
+    looped = execute_closed_loop(plan, scene, sampler=HeuristicSampler(), reaim=False, max_replans=1,
+                                 time_limit=30.0, knowledge="models")
+    assert len(asked) == 1 and asked[0].source.endswith("(state after segment 1)")
+    assert looped.origins == ("planned",) and not looped.success, looped.summary_lines()
+    assert looped.reason.startswith("after 'placement of spoon on box off by 1.0 cm")
+    assert looped.reason.endswith("re-planning found nothing: the streams ran dry")
