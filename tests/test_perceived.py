@@ -1,13 +1,17 @@
 """Planning from perception alone (`knowledge="perceived"`): the boundary, frames, failures, re-perception."""
 
 import dataclasses
+import types
 
 import numpy as np
 import pytest
+import trimesh
 
 from regrasp_tamp.assets.library import get_asset
+from regrasp_tamp.assets.shapes import Part
 from regrasp_tamp.execution.reperception import first_look, look_again
 from regrasp_tamp.gripper import grasps_match
+from regrasp_tamp.manip.operations import target_grasp_infeasibility
 from regrasp_tamp.placement import HeuristicSampler
 from regrasp_tamp.planner import PlannerConfig, solve_regrasp
 from regrasp_tamp.scene import Grasp, Scene
@@ -110,6 +114,33 @@ def test_a_target_grasp_off_the_estimated_surface_is_rejected_with_that_reason(t
                                                         np.array([0.0, 0.0, 1.0])))
     plan = solve_regrasp(off, sampler=HeuristicSampler(), clouds_W=look.clouds_W, X_WO=look.X_WO)
     assert not plan.success and "from the surface of 'spoon' as modelled (spoon_" in plan.reason
+
+
+def test_the_fingers_contacts_join_the_held_objects_estimate(teaser):
+    """The fingers hide where they touch the held spoon; the robot knows those points are its surface."""
+    scene, look = teaser
+    view = perceive_scene(scene, look.clouds_W, look.X_WO)
+    grasp, model = view.scene.held_object.grasp, view.models["spoon"]
+    contacts_O = np.stack([grasp.p_Op, grasp.p_Oq])
+    assert np.min(np.linalg.norm(model.points_O[:, None] - contacts_O[None], axis=2), axis=0).max() < 1e-9
+    inside = np.any([part.mesh.contains(contacts_O) for part in model.parts], axis=0)
+    _, distance, _ = trimesh.proximity.closest_point(model.mesh, contacts_O)
+    assert np.all(inside | (distance < 1e-3))
+
+
+def test_a_target_grasp_inside_an_estimate_is_on_it():
+    """An estimate covers its object and more (a filled cavity): a contact inside one of its parts
+    counts as on it; on a true model, contacts must be on the surface."""
+    box = trimesh.creation.box(extents=(0.04, 0.04, 0.04))
+    model = types.SimpleNamespace(name="box_estimate", mesh=box, parts=(Part(box, 100.0),))
+    inside = Grasp(np.array([-0.005, 0.0, 0.0]), np.array([0.005, 0.0, 0.0]), np.array([0.0, 0.0, -1.0]))
+    outside = Grasp(np.array([0.03, 0.0, 0.0]), np.array([0.03, 0.01, 0.0]), np.array([0.0, 0.0, -1.0]))
+    scene = types.SimpleNamespace(target_grasp=inside, target_object="box")
+    refused = target_grasp_infeasibility(scene, model)
+    assert "lies 15.0 mm from the surface of 'box' as modelled (box_estimate)" in refused
+    assert target_grasp_infeasibility(scene, model, covering=True) is None
+    scene.target_grasp = outside
+    assert "lies 10.0 mm from the surface" in target_grasp_infeasibility(scene, model, covering=True)
 
 
 def test_looking_again_tracks_a_moved_object_from_the_new_view(teaser):

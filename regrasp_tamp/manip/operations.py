@@ -137,10 +137,13 @@ def _translate(X: np.ndarray, d: np.ndarray) -> np.ndarray:
     return out
 
 
-def target_grasp_infeasibility(scene: Scene, target: ObjectModel | None = None) -> str | None:
+def target_grasp_infeasibility(scene: Scene, target: ObjectModel | None = None,
+                               covering: bool = False) -> str | None:
     """Why the scene's target grasp can never be achieved by this gripper, or None: its contact
     points wider apart than the open gripper (less the finger clearance), or (given the target's
-    model `target`, the grasp in its frame) off the model's surface."""
+    model `target`, the grasp in its frame) off the model's surface. `covering`: the model is an
+    estimate that contains the object and reaches beyond it (filled cavities, a hull over a
+    handle), so a contact inside one of its parts counts as on it."""
     import trimesh
 
     grasp = scene.target_grasp
@@ -149,7 +152,10 @@ def target_grasp_infeasibility(scene: Scene, target: ObjectModel | None = None) 
                 f"apart, the gripper closes on at most {MAX_GRASP_WIDTH_M * 1000:.0f} mm")
     if target is None:
         return None
-    _, distance, _ = trimesh.proximity.closest_point(target.mesh, np.stack([grasp.p_Op, grasp.p_Oq]))
+    contacts_O = np.stack([grasp.p_Op, grasp.p_Oq])
+    _, distance, _ = trimesh.proximity.closest_point(target.mesh, contacts_O)
+    if covering:
+        distance[np.any([part.mesh.contains(contacts_O) for part in target.parts], axis=0)] = 0.0
     if distance.max() > TARGET_GRASP_SURFACE_TOL_M:
         return (f"target grasp infeasible: a contact point lies {distance.max() * 1000:.1f} mm from the surface of "
                 f"'{scene.target_object}' as modelled ({target.name})")

@@ -110,7 +110,7 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
                 unusable[role].update(perceived.unusable)
         else:
             models = true_models(scene)
-    reason = target_grasp_infeasibility(view, models[scene.target_object])
+    reason = target_grasp_infeasibility(view, models[scene.target_object], covering=perceived is not None)
     if reason:
         return result(False, reason=reason)
     graphs, failures = [], 0

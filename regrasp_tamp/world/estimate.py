@@ -303,16 +303,20 @@ def _rise(hull: trimesh.Trimesh, cells: np.ndarray, tops: np.ndarray) -> float:
 
 
 def estimate_model(name: str, points_W: np.ndarray, support_z: float | None,
-                   config: EstimateConfig | None = None) -> EstimatedModel:
+                   config: EstimateConfig | None = None, touched_W: np.ndarray | None = None) -> EstimatedModel:
     """The model of object `name` from its fused partial cloud `points_W` (N, 3) in W alone.
 
     `support_z`: the height in W of the surface it rests on (the table top, z = 0, or the top of what
     it rests on, see `support_height`); None for an object in the gripper, whose cloud is not
-    completed. Raises `PerceptionError` naming the object when the cloud is too sparse, degenerate,
+    completed. `touched_W` (K, 3): points known to be on its surface that no camera saw (where the
+    fingers touch an object in the gripper: they hide it there), added to the cleaned cloud.
+    Raises `PerceptionError` naming the object when the cloud is too sparse, degenerate,
     implausibly large or reaches well below its support.
     """
     config = config or EstimateConfig()
     points_W = clean_cloud(name, points_W, support_z, config)
+    if touched_W is not None:
+        points_W = np.concatenate([points_W, np.asarray(touched_W, dtype=float).reshape(-1, 3)])
     lo, hi = points_W.min(axis=0), points_W.max(axis=0)
     p_WO = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2] if support_z is None else support_z])
     points_O = points_W - p_WO

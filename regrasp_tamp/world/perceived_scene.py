@@ -65,7 +65,11 @@ def perceive_scene(scene: Scene, clouds_W: Mapping[str, np.ndarray], X_WO: Mappi
     """
     held = scene.held_object
     held_names = () if held is None else (held.name,)
-    models, unusable = estimate_objects(clouds_W, held_names, float(scene.X_WT[2, 3]), config)
+    touched_W = {}  # the fingers hide where they touch the held object: its grasp's contact points
+    if held is not None:
+        X = X_WO[held.name]
+        touched_W[held.name] = np.stack([held.grasp.p_Op, held.grasp.p_Oq]) @ X[:3, :3].T + X[:3, 3]
+    models, unusable = estimate_objects(clouds_W, held_names, float(scene.X_WT[2, 3]), config, touched_W)
     for name in dict.fromkeys((scene.target_object, *held_names)):
         if name in unusable:
             raise PerceptionError(f"cannot plan without a model of '{name}': {unusable[name]}")

@@ -47,9 +47,11 @@ def support_height(points_W: np.ndarray, others_W: Mapping[str, np.ndarray], tab
 
 
 def estimate_objects(clouds_W: Mapping[str, np.ndarray], held: Collection[str] = (), table_z: float = TABLE_Z,
-                     config: EstimateConfig | None = None) -> tuple[dict[str, EstimatedModel], dict[str, str]]:
+                     config: EstimateConfig | None = None, touched_W: Mapping[str, np.ndarray] | None = None
+                     ) -> tuple[dict[str, EstimatedModel], dict[str, str]]:
     """Each object's `EstimatedModel` from its cloud in W, by name, and the objects that could not be
-    estimated, with why (the `PerceptionError`'s message); objects in `held` are not completed."""
+    estimated, with why (the `PerceptionError`'s message); objects in `held` are not completed.
+    `touched_W`: by name, surface points no camera saw (`estimate_model`)."""
     models, failures = {}, {}
     for name, points in clouds_W.items():
         try:
@@ -58,7 +60,7 @@ def estimate_objects(clouds_W: Mapping[str, np.ndarray], held: Collection[str] =
                 others = {other: c for other, c in clouds_W.items() if other != name and other not in held}
                 valid = np.ndim(points) == 2 and np.shape(points)[1] == 3
                 support_z = support_height(points, others, table_z) if valid else table_z
-            models[name] = estimate_model(name, points, support_z, config)
+            models[name] = estimate_model(name, points, support_z, config, (touched_W or {}).get(name))
         except PerceptionError as err:
             failures[name] = str(err)
     return models, failures
