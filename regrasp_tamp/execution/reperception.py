@@ -85,7 +85,7 @@ def look_again(world: Scene, previous: Look, steps: tuple[Step, ...], held_width
     for obj in previous.scene.objects:
         name = obj.name
         try:
-            X_WO[name] = _tracked(name, previous, clouds_W[name], expected[name])
+            X_WO[name] = _tracked(name, previous, clouds_W[name], expected[name], search=name != held)
         except PerceptionError as err:
             if name in (world.target_object, held):
                 raise PerceptionError(f"lost track of '{name}' after {steps[-1].describe()}: {err}") from None
@@ -106,11 +106,16 @@ SURE_FITNESS = 0.9  # a fit from the plan's guess explaining less of either view
 SEARCH_MARGIN = 0.05  # the search's fit replaces the guess's only when this much better (symmetric shapes tie)
 
 
-def _tracked(name: str, previous: Look, new_points_W: np.ndarray, X_expected: np.ndarray) -> np.ndarray:
-    """`name`'s pose X_WO in the new view: ICP from where the plan expects it; when that fails or
-    fits loosely (the object fell or rolled away, and ICP found a wrong pose that half overlaps), also
-    searched for without a guess (`relocalize_pose`), the better fit kept."""
+def _tracked(name: str, previous: Look, new_points_W: np.ndarray, X_expected: np.ndarray,
+             search: bool = True) -> np.ndarray:
+    """`name`'s pose X_WO in the new view: ICP from where the plan expects it; with `search`, when
+    that fails or fits loosely (the object fell or rolled away, and ICP found a wrong pose that half
+    overlaps), also searched for without a guess (`relocalize_pose`), the better fit kept. (Not for
+    the object in the hand: the hand says where it is, and the fingers hide part of it, so a search
+    would find a symmetric tool turned over as readily.)"""
     args = previous.clouds_W[name], previous.X_WO[name], new_points_W
+    if not search:
+        return reestimate_pose(*args, X_expected, name=name).X_WO
     try:
         local = reestimate_pose(*args, X_expected, name=name)
     except PerceptionError as err:
