@@ -72,10 +72,9 @@ def test_a_drift_beyond_the_target_grasps_tolerance_is_replanned_from_the_state_
     assert lines[2] == " segment 2 (re-planned): 1 steps, 1 run"
 
 
-def test_a_replan_that_finds_nothing_ends_the_run_with_its_reason(drifting, monkeypatch):
-    """After a drift beyond the tolerance, the plan's own steps would pick where the spoon no longer
-    is: when the re-plan finds nothing (here: a planner that fails, with its reason), the run stops
-    and says why."""
+def test_when_the_replan_finds_nothing_the_plan_goes_on_as_it_is(drifting, monkeypatch):
+    """After a drift beyond the tolerance, a re-plan that finds nothing (here: a planner that fails)
+    leaves the plan's own steps to run: the spoon 1 cm off, the last pick still closes on it."""
     import regrasp_tamp.execution.closed_loop as closed_loop
 
     scene, plan = drifting
@@ -89,6 +88,6 @@ def test_a_replan_that_finds_nothing_ends_the_run_with_its_reason(drifting, monk
     looped = execute_closed_loop(plan, scene, sampler=HeuristicSampler(), reaim=False, max_replans=1,
                                  time_limit=30.0, knowledge="models")
     assert len(asked) == 1 and asked[0].source.endswith("(state after segment 1)")
-    assert looped.origins == ("planned",) and not looped.success, looped.summary_lines()
-    assert looped.reason.startswith("after 'placement of spoon on box off by 1.0 cm")
-    assert looped.reason.endswith("re-planning found nothing: the streams ran dry")
+    assert looped.origins == ("planned", "continued"), looped.summary_lines()
+    (_, first), (continued, second) = looped.segments
+    assert continued.steps == plan.steps[2:] and [r.kind for r in second.steps] == ["pick"]

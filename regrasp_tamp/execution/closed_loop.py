@@ -16,10 +16,9 @@ object's grasp after a pick, the arm's joint angles) becomes a new scene. Then, 
    the plan's later steps run unchanged (the objects where and as they assume).
 2. If that fails and the drift is beyond the target grasp's own tolerance (5 mm / 5 deg, or a
    support was pushed): *re-plan* from the state (the planner perceives it through the scene's
-   cameras), with the same target and target grasp; at most `max_replans` times. When the re-plan
-   finds nothing, the run fails with its reason (the plan's own steps would pick where the object
-   no longer is).
-3. Otherwise (a smaller drift, or no re-plan left), the plan's remaining steps run as they are.
+   cameras), with the same target and target grasp; at most `max_replans` times.
+3. Otherwise, or when the re-plan finds nothing, the plan's remaining steps run as they are (after
+   a drift of a centimetre or two the fingers may still close on the object and centre it).
 
 The run succeeds when the last segment ends with the target grasp.
 
@@ -222,9 +221,11 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
                                       knowledge=knowledge, clouds_W=clouds_W, X_WO=X_WO)
         except (SceneError, ValueError) as err:
             return outcome(False, f"after '{why}', the state could not be re-planned from: {err}")
-        if not replanned.success:  # its own steps would pick where the object is not
-            return outcome(False, f"after '{why}', re-planning found nothing: {replanned.reason}")
-        plan, origin = replanned, "re-planned"
+        if replanned.success:
+            plan, origin = replanned, "re-planned"
+        else:  # the plan's own steps may still get there (the final grasp's tolerance decides)
+            log.info("after '%s', re-planning failed (%s): the plan goes on as it is", why, replanned.reason)
+            plan, origin = dataclasses.replace(plan, steps=rest), "continued"
 
 
 def _reaimed_as_seen(rest: tuple[Step, ...], look: Look, planner: PlannerConfig) -> tuple[Step, ...] | None:

@@ -69,8 +69,9 @@ class PlacementQueryConfig:
     table_yaws: int = 8  # a placement on the table is tried at this many turns about z_W (all as stable)
     resting_views: int = 2  # resting orientations of the cloud's hull tried as sampler views (`views`)
     # With no physics in the planner (`certification.enabled` false), the sampler's classifier judges every
-    # candidate where it will be (settled into contact, turned, from a face or a seed) against `threshold`.
-    judge_final: bool = True
+    # candidate where it will be (settled into contact, turned, from a face or a seed) against `threshold`
+    # (off: on a fresh scene set it planned and executed no more, docs/world_model.md).
+    judge_final: bool = False
 
     def __post_init__(self):
         _require("placements", num_samples=(_count(self.num_samples, 1), "an integer >= 1"),

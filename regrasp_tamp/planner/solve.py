@@ -4,8 +4,8 @@ Knowledge: with `knowledge="perceived"` (the default) the planner's object model
 the cameras' clouds alone (`world.perceive_scene`): collision geometry, settling, grasps, centres of
 mass, turn-over faces, seeds and any physics check all come from the estimates, and the search runs
 in the estimated object frames (the plan is handed back in the scene's); the planner's physics
-checks run only with `world.physics_checks` (off: the sampler's classifier judges stability alone,
-every candidate placement where it will be: `placements.judge_final`). With `knowledge="models"`
+checks run only with `world.physics_checks` (off: the sampler's classifier judges stability alone;
+with `placements.judge_final` every candidate placement where it will be). With `knowledge="models"`
 they are the library assets the scene names (the true models). The two differ only in where the
 `ObjectModel`s come from.
 
