@@ -271,10 +271,10 @@ class RegraspSearch:
         """The sampled placements settled into contact (`contact.settle`), each on the table turned
         about z_W as well; with `placements.judge_final` and no physics in the planner, only those the
         sampler scores at least its threshold there (`judged`); ranked by the `constraining_grasps`
-        whose screen fails (the most binding first; the target grasp counts as failing on a table face the face graph rules out,
-        `on_non_goal_face`), then (for the target, when no resting face leads to a goal) by whether a
-        grasp that puts it down at a goal on a support can take it there (`GoalSteering`), then by how
-        far the target's resting face is from a goal face, then by score."""
+        whose screen fails (the most binding first; the target grasp counts as failing on a table
+        face the face graph rules out, `on_non_goal_face`), then (for the target, when no resting face
+        leads to a goal) by whether a grasp that puts it down at a goal on a support can take it there
+        (`GoalSteering`), then by how far the target's resting face is from a goal face, then by score."""
         with self.timer.time("nodes"):
             model, r_mover = self.models[mover], self.radius[mover]
             table_z = float(self.scene.X_WT[2, 3])
