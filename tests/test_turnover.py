@@ -143,7 +143,8 @@ def test_placements_on_a_face_ruled_out_for_the_target_grasp_do_not_rank_as_goal
     on = [Placement(target, Support.table(0), faces[k], 0.9) for k in (start, near, goal)]
     on_mug = Placement(target, Support("mug_1"), faces[start], 0.9)
     assert search.turnover.on_non_goal_face(target, on + [on_mug]) == [True, True, False, False]
-    ranked = search.candidates(root, target, on[:2])
+    spot_xy = scene.table_spots_W(search.config.placements.table_spots_xy)[0]
+    ranked = search.candidates(root, target, on[:2], Support.table(0), spot_xy)
     ranked_faces = [search.turnover.resting_face(target, p.X_WO) for p in ranked]
     assert set(ranked_faces) == {start, near}
     with search.world.at(root.poses):
