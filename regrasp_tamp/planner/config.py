@@ -104,6 +104,11 @@ class WorldConfig:
     # setting, the sampler's classifier the only stability judge; on the benchmark it plans more scenes,
     # 4x faster, and executes as many (docs/world_model.md). With the true models `certification` decides.
     physics_checks: bool = False
+    # A placement must touch what the cameras saw (`manip.support.seen_contacts`): a point of another
+    # object's cloud, or the table, within `seen_contact_m` of it below its centre of mass; an estimate's
+    # unseen parts (a bowl's inside, filled by its hulls) hold nothing up
+    seen_support: bool = True
+    seen_contact_m: float = 0.004
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
@@ -111,7 +116,8 @@ class WorldConfig:
                  split_rise_m=(self.split_rise_m is None or _positive(self.split_rise_m), "None or a distance > 0 (m)"),
                  max_split_parts=(_count(self.max_split_parts, self.max_parts), "an integer >= max_parts"),
                  surface_tolerance_m=(math.isfinite(self.surface_tolerance_m) and self.surface_tolerance_m >= 0,
-                                      "a distance >= 0 (m)"))
+                                      "a distance >= 0 (m)"),
+                 seen_contact_m=(_positive(self.seen_contact_m), "a positive distance (m)"))
 
     def estimate_config(self) -> EstimateConfig:
         return EstimateConfig(shape=self.shape, max_parts=self.max_parts, split_rise_m=self.split_rise_m,

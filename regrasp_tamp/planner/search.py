@@ -24,6 +24,7 @@ import numpy as np
 from regrasp_tamp.manip.collision import CollisionWorld
 from regrasp_tamp.manip.contact import settle_all
 from regrasp_tamp.manip.operations import GraspOperation, OperationChecker, OperationConfig
+from regrasp_tamp.manip.support import seen_contacts
 from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, MIN_SUPPORT_POINTS
 from regrasp_tamp.plan import TABLE, Node, Placement, Support
 from regrasp_tamp.planner.certification import PhysicsCertification
@@ -63,11 +64,14 @@ class RegraspSearch:
     that grow it. `models`: the object models by scene name; `clouds_W` and `observed`: each
     object's partial cloud (W) and the pose X_WO it was observed at; `surface_tolerance_m`: how far
     the models' surfaces may lie outside the true ones (0 for the true models; estimates:
-    `WorldConfig.surface_tolerance_m`): the robot may come that far into an object's model."""
+    `WorldConfig.surface_tolerance_m`): the robot may come that far into an object's model.
+    `seen_contact_m`: for estimated models, a placement must touch seen surface this close
+    (`supported`); None: no such check (the true models)."""
 
     def __init__(self, scene: Scene, sampler: Sampler, models: dict[str, ObjectModel], config: PlannerConfig,
                  seed: int, deadline: float, timer: StageTimer, clouds_W: dict[str, np.ndarray],
-                 observed: dict[str, np.ndarray], surface_tolerance_m: float = 0.0):
+                 observed: dict[str, np.ndarray], surface_tolerance_m: float = 0.0,
+                 seen_contact_m: float | None = None):
         self.scene, self.config, self.deadline, self.timer = scene, config, deadline, timer
         self.target, self.models = scene.target_object, models
         self.radius = {name: 0.5 * float(np.linalg.norm(m.extents_m[:2])) for name, m in models.items()}
@@ -94,6 +98,7 @@ class RegraspSearch:
                                   self.certification, self, world, checker, timer)
         self.realiser = PlanRealiser(scene, config.certification, self.graph, self.certification, motion, world)
         self.unusable = unusable_objects(clouds_W)
+        self.seen_contact_m = seen_contact_m
         self._resting: dict[str, list[np.ndarray]] = {}
 
     @property
@@ -202,7 +207,7 @@ class RegraspSearch:
             if not self.picks.graspable_at(node, mover, ranked.X_WO):
                 continue
             placement = self.certification.certified(node, ranked, ahead=ahead)
-            if placement is None:
+            if placement is None or not self.supported(node, placement):
                 continue
             taken += 1
             edge = self.picks.make_edge(node, mover, placement)
@@ -218,6 +223,17 @@ class RegraspSearch:
             if mover == self.target:
                 self.goals.record_bridge(child, ranked, placement)
             yield child
+
+    def supported(self, node: Node, placement: Placement) -> bool:
+        """Whether `placement` touches seen surface (`manip.support.seen_contacts`: the other objects'
+        clouds where they are at `node`, or the table); always with no `seen_contact_m`."""
+        if self.seen_contact_m is None:
+            return True
+        with self.timer.time("nodes"):
+            clouds = [self.placements.cloud_at(name, X) for name, X in node.poses.items()
+                      if name != placement.object_name]
+            return seen_contacts(self.models[placement.object_name], placement.X_WO, clouds,
+                                 float(self.scene.X_WT[2, 3]), self.seen_contact_m) > 0
 
     def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
         """The grasps a placement of `mover` should suit, most binding first: the held grasp for the
