@@ -42,10 +42,11 @@ import numpy as np
 from regrasp_tamp.execution.open_loop import Execution, ExecutionConfig, StepRecord, execute, still_configuration
 from regrasp_tamp.execution.reperception import Look, first_look, look_again, seen_drift
 from regrasp_tamp.manip.collision import CollisionWorld
-from regrasp_tamp.manip.operations import OperationChecker
+from regrasp_tamp.manip.operations import OperationChecker, OperationConfig
 from regrasp_tamp.object_model import ObjectModel
 from regrasp_tamp.plan import Plan, Step
 from regrasp_tamp.planner import PlannerConfig, solve_regrasp
+from regrasp_tamp.planner.config import WorldConfig
 from regrasp_tamp.planner.motion_steps import MotionSteps
 from regrasp_tamp.planner.streams import StageTimer
 from regrasp_tamp.scene import Scene, SceneError
@@ -99,16 +100,28 @@ def scene_at_state(scene: Scene, run: Execution, index: int) -> Scene:
                                source=f"{scene.source} (state after segment {index})")
 
 
+def _checker(scene: Scene, models: Mapping[str, ObjectModel] | None,
+             estimates: WorldConfig | None) -> tuple[CollisionWorld, OperationChecker]:
+    """The collision world and operation checker of `scene`; with `estimates` (the models are
+    estimated), with the planner's tolerances for them (`RegraspSearch`)."""
+    if estimates is None:
+        world = CollisionWorld(scene, models)
+        return world, OperationChecker(world)
+    world = CollisionWorld(scene, models, object_padding_m=-estimates.surface_tolerance_m)
+    return world, OperationChecker(world, config=OperationConfig(grip_tolerance_m=estimates.grip_tolerance_m))
+
+
 def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0,
-            models: Mapping[str, ObjectModel] | None = None) -> tuple[Step, ...] | None:
+            models: Mapping[str, ObjectModel] | None = None,
+            estimates: WorldConfig | None = None) -> tuple[Step, ...] | None:
     """`steps` (the rest of a plan, a pick first) with that pick re-aimed at its object's pose in
     `scene` (the real state): the same grasp X_OG, a new grasping operation and transit from
     `scene.q0`, and, if steps follow, a carrying motion from the new lift to the planned one.
     None if the grasp is not valid there, would swap the fingers (the later steps hold the object
-    as planned), or a motion fails."""
+    as planned), or a motion fails. `models`: the objects' (default the true ones); `estimates`:
+    the planner's world config when they are estimates, whose tolerances the checks then take."""
     pick, later = steps[0], steps[1:]
-    world = CollisionWorld(scene, models)
-    checker = OperationChecker(world)
+    world, checker = _checker(scene, models, estimates)
     poses = {o.name: o.X_WO for o in scene.objects}
     world.set_arrangement(poses)
     q_lift = pick.trajectory.q[-1]
@@ -122,15 +135,16 @@ def reaimed(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 
 
 
 def reaimed_place(steps: tuple[Step, ...], scene: Scene, motion_time_limit_s: float = 5.0,
-                  models: Mapping[str, ObjectModel] | None = None) -> tuple[Step, ...] | None:
+                  models: Mapping[str, ObjectModel] | None = None,
+                  estimates: WorldConfig | None = None) -> tuple[Step, ...] | None:
     """`steps` (the rest of a plan, a place first) with that place re-aimed for the grasp its
     object is really held with in `scene`: the same placement X_WO (so the later steps find the
     object where they assume), a new placement operation and transfer from `scene.q0`. None if
-    the placement is not valid with that grasp or the transfer fails."""
+    the placement is not valid with that grasp or the transfer fails. `models`, `estimates`: as
+    for `reaimed`."""
     place, later = steps[0], steps[1:]
     held = scene.held_object
-    world = CollisionWorld(scene, models)
-    checker = OperationChecker(world)
+    world, checker = _checker(scene, models, estimates)
     poses = {o.name: o.X_WO for o in scene.objects if not o.in_gripper}
     world.set_arrangement(poses)
     op = checker.check_place(held.name, held.grasp, place.X_WO, q_ref=still_configuration(place))
@@ -233,7 +247,7 @@ def _reaimed_as_seen(rest: tuple[Step, ...], look: Look, planner: PlannerConfig)
     from the new view, poses tracked (`look`); the steps go through the estimated frames and back."""
     view = perceive_scene(look.scene, look.clouds_W, look.X_WO, planner.world.estimate_config())
     reaim = reaimed if rest[0].kind == "pick" else reaimed_place
-    steps = reaim(tuple(view.in_estimated_frames(rest)), view.scene, models=view.models)
+    steps = reaim(tuple(view.in_estimated_frames(rest)), view.scene, models=view.models, estimates=planner.world)
     return None if steps is None else tuple(view.in_scene_frames(steps))
 
 

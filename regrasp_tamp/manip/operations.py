@@ -73,6 +73,9 @@ class OperationConfig:
     approach_opening_m: float = GRIPPER_MAX_OPENING_M  # the open hand, for approach and release
     step_m: float = DEFAULT_STEP_M  # dense checks: no robot point moves more than this between samples
     max_line_deviation_m: float = 0.005  # straight-line segments: G's distance from the Cartesian line
+    # The fingers may come this much farther into the model of the object they close on or let go of than
+    # the robot's padding against objects allows (an estimated model's surface stands out of the true one)
+    grip_tolerance_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -266,11 +269,20 @@ class OperationChecker:
         cfg = self.config
         return np.arange(cfg.approach_opening_m, grasp.width + 2 * cfg.finger_clearance_m, -step_m)[::-1]
 
-    def _check_fingers(self, q: np.ndarray, widths: np.ndarray, failure: OperationFailure, what: str) -> None:
+    def _check_fingers(self, q: np.ndarray, widths: np.ndarray, failure: OperationFailure, what: str,
+                       grasped: str | None = None) -> None:
+        """The robot clear of everything at q at each finger opening of `widths`; the fingers may come
+        `grip_tolerance_m` into `grasped`, the object they close on or let go of."""
+        world, tolerance = self.world, self.config.grip_tolerance_m
         for width in widths:
-            self.world.set_gripper_opening(float(width))
-            if not self.world.is_collision_free(q):
-                raise _Fail(failure, f"{what} at {width * 1000:.0f} mm: {self.world.describe_collision(q)}")
+            world.set_gripper_opening(float(width))
+            if world.is_collision_free(q):
+                continue
+            contacts = world.contacts(q)
+            if not contacts or tolerance <= 0.0 or grasped is None or any(
+                    c.other_body != grasped or "finger" not in c.robot_body or c.distance_m < -tolerance
+                    for c in contacts):
+                raise _Fail(failure, f"{what} at {width * 1000:.0f} mm: {world.describe_collision(q)}")
 
     # ---- grasping --------------------------------------------------------------------------
 
@@ -303,7 +315,7 @@ class OperationChecker:
                                                 "approach")
                 self._check_samples(samples, OperationFailure.APPROACH_IN_COLLISION, "approach")
                 closing = self._free_finger_widths(grasp)[::-1]
-                self._check_fingers(q["grasp"], closing, OperationFailure.FINGERS_BLOCKED, "closing fingers")
+                self._check_fingers(q["grasp"], closing, OperationFailure.FINGERS_BLOCKED, "closing fingers", name)
                 # The robot alone over the whole lift, then the object too once it is off its support.
                 world.set_held(HeldObject(name, grasp), attached=False)
                 X_lift = _translate(X_WG, [0.0, 0.0, cfg.lift_m])
@@ -432,7 +444,7 @@ class OperationChecker:
                 world.set_held(None)
                 world.set_arrangement({name: X_WO})
                 opening = self._free_finger_widths(grasp)
-                self._check_fingers(q["place"], opening, OperationFailure.RELEASE_IN_COLLISION, "opening fingers")
+                self._check_fingers(q["place"], opening, OperationFailure.RELEASE_IN_COLLISION, "opening fingers", name)
                 world.set_gripper_opening(cfg.approach_opening_m)
                 X_ret = X_WG.copy()
                 X_ret[:3, 3] -= cfg.approach_offset_m * X_WG[:3, 2]

@@ -96,6 +96,10 @@ class WorldConfig:
     # at most 2.9 mm, docs/world_model.md): the robot, and what it holds, may come this far into an
     # estimate (`CollisionWorld(object_padding_m=-this)`), so a grasp on the true surface is not blocked
     surface_tolerance_m: float = 0.003
+    # ... and the fingers this much farther into the estimate of the object they close on or let go of
+    # (`OperationConfig.grip_tolerance_m`): there the hulls bridge the seen points of a curved handle, and
+    # the target grasp's fingers met its estimate 0.1-0.8 mm past the surface tolerance (docs/world_model.md)
+    grip_tolerance_m: float = 0.002
     # clusters: split a part that rises this far above what the cameras saw under it (a cavity seen into;
     # `world.EstimateConfig.split_rise_m`), up to `max_split_parts` parts; None: no splitting
     split_rise_m: float | None = None
@@ -117,6 +121,8 @@ class WorldConfig:
                  max_split_parts=(_count(self.max_split_parts, self.max_parts), "an integer >= max_parts"),
                  surface_tolerance_m=(math.isfinite(self.surface_tolerance_m) and self.surface_tolerance_m >= 0,
                                       "a distance >= 0 (m)"),
+                 grip_tolerance_m=(math.isfinite(self.grip_tolerance_m) and self.grip_tolerance_m >= 0,
+                                   "a distance >= 0 (m)"),
                  seen_contact_m=(_positive(self.seen_contact_m), "a positive distance (m)"))
 
     def estimate_config(self) -> EstimateConfig:

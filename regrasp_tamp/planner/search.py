@@ -62,16 +62,14 @@ def unusable_objects(clouds_W: dict[str, np.ndarray]) -> dict[str, dict[str, str
 class RegraspSearch:
     """The regrasp graph of one planning query (`graph`, rooted at the observed scene) and the parts
     that grow it. `models`: the object models by scene name; `clouds_W` and `observed`: each
-    object's partial cloud (W) and the pose X_WO it was observed at; `surface_tolerance_m`: how far
-    the models' surfaces may lie outside the true ones (0 for the true models; estimates:
-    `WorldConfig.surface_tolerance_m`): the robot may come that far into an object's model.
-    `seen_contact_m`: for estimated models, a placement must touch seen surface this close
-    (`supported`); None: no such check (the true models)."""
+    object's partial cloud (W) and the pose X_WO it was observed at. `perceived`: the models are
+    estimates from those clouds, whose surfaces lie outside the true ones: the robot may come
+    `world.surface_tolerance_m` into them, the fingers `world.grip_tolerance_m` farther into the one
+    they close on, and with `world.seen_support` a placement must touch seen surface (`supported`)."""
 
     def __init__(self, scene: Scene, sampler: Sampler, models: dict[str, ObjectModel], config: PlannerConfig,
                  seed: int, deadline: float, timer: StageTimer, clouds_W: dict[str, np.ndarray],
-                 observed: dict[str, np.ndarray], surface_tolerance_m: float = 0.0,
-                 seen_contact_m: float | None = None):
+                 observed: dict[str, np.ndarray], perceived: bool = False):
         self.scene, self.config, self.deadline, self.timer = scene, config, deadline, timer
         self.target, self.models = scene.target_object, models
         self.radius = {name: 0.5 * float(np.linalg.norm(m.extents_m[:2])) for name, m in models.items()}
@@ -80,9 +78,12 @@ class RegraspSearch:
         poses = {name: X for name, X in observed.items() if held is None or name != held.name}
         self.graph.add_node(poses, None, 0, held.name if held else None, held.grasp if held else None,
                             {name: TABLE for name in poses})
-        self.world = world = CollisionWorld(scene, models, object_padding_m=-surface_tolerance_m)
-        self.checker = checker = OperationChecker(
-            world, config=OperationConfig(table_clearance_at_object_m=config.grasps.table_clearance_m))
+        estimates = config.world
+        self.world = world = CollisionWorld(
+            scene, models, object_padding_m=-estimates.surface_tolerance_m if perceived else 0.0)
+        self.checker = checker = OperationChecker(world, config=OperationConfig(
+            table_clearance_at_object_m=config.grasps.table_clearance_m,
+            grip_tolerance_m=estimates.grip_tolerance_m if perceived else 0.0))
         motion = MotionSteps(world, checker, timer, config.motion.time_limit_s)
         queries = config.placements
         self.placements = PlacementStream(sampler, clouds_W, observed, timer, queries.num_samples, queries.threshold,
@@ -98,7 +99,7 @@ class RegraspSearch:
                                   self.certification, self, world, checker, timer)
         self.realiser = PlanRealiser(scene, config.certification, self.graph, self.certification, motion, world)
         self.unusable = unusable_objects(clouds_W)
-        self.seen_contact_m = seen_contact_m
+        self.seen_contact_m = estimates.seen_contact_m if perceived and estimates.seen_support else None
         self._resting: dict[str, list[np.ndarray]] = {}
 
     @property

@@ -116,9 +116,7 @@ def solve_regrasp(scene: Scene, *, sampler: Sampler | None = None, time_limit: f
     graphs, failures = [], 0
     for k, attempt in enumerate(_attempts(config), start=1):
         search = RegraspSearch(view, sampler, models, attempt, seed, deadline, timer, clouds_W, observed,
-                               surface_tolerance_m=0.0 if perceived is None else config.world.surface_tolerance_m,
-                               seen_contact_m=config.world.seen_contact_m
-                               if perceived is not None and config.world.seen_support else None)
+                               perceived=perceived is not None)
         report = None if progress is None else (lambda s=search, k=k: progress(
             {"nodes": len(s.graph.nodes), "edges": len(s.graph.edges), "elapsed_s": time.perf_counter() - start,
              "search": k}))
