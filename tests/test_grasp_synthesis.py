@@ -19,7 +19,7 @@ from regrasp_tamp.manip.grasp_synthesis import (
     pad_coverage,
     synthesize_grasps,
 )
-from regrasp_tamp.manip.operations import OperationChecker, OperationFailure
+from regrasp_tamp.manip.operations import OperationChecker, OperationConfig, OperationFailure
 from regrasp_tamp.paths import SDF_DIR
 from regrasp_tamp.scene import Grasp, Scene, default_cameras
 from regrasp_tamp.sim.perception import PerceptionConfig, observe_objects
@@ -167,6 +167,26 @@ def test_grasp_whose_gripper_would_hit_the_table_is_rejected(checker):
     # from below the spoon: through the table
     below = Grasp(p, q, np.array([0.0, 0.0, 1.0]))
     assert not checker.check_grasp("spoon", below).success
+
+
+def test_the_grip_tolerance_lets_the_fingers_into_the_object_they_close_on_only(checker):
+    """A model whose surface stands out of the grasp's contacts (as an estimate's does) blocks the
+    closing fingers, which are checked at openings in 2 mm steps down to 2 mm short of each contact:
+    with contacts 3 mm inside the 10.2 mm handle the last opening checked (9 mm) is 0.6 mm into
+    it; `grip_tolerance_m` = 1 mm lets the fingers that far into the object they close on, and no
+    farther (contacts 4.5 mm inside: the 7 mm opening is 1.6 mm into it)."""
+    p, _, q, _ = handle_contacts(0.08)
+    inward = (q - p) / np.linalg.norm(q - p)
+
+    def narrowed(k):
+        return Grasp(p + k * inward, q - k * inward, np.array([0.0, 0.0, -1.0]))
+
+    assert checker.check_grasp("spoon", narrowed(0.0)).success
+    op = checker.check_grasp("spoon", narrowed(0.003))
+    assert op.failure is OperationFailure.FINGERS_BLOCKED and "vs spoon" in op.message
+    tolerant = OperationChecker(checker.world, config=OperationConfig(grip_tolerance_m=0.001))
+    assert tolerant.check_grasp("spoon", narrowed(0.003)).success
+    assert tolerant.check_grasp("spoon", narrowed(0.0045)).failure is OperationFailure.FINGERS_BLOCKED
 
 
 def test_gripper_probe_rejects_only_grasps_the_collision_checker_rejects(checker, monkeypatch):
