@@ -110,8 +110,9 @@ class WorldConfig:
     physics_checks: bool = False
     # A placement must touch what the cameras saw (`manip.support.seen_contacts`): a point of another
     # object's cloud, or the table, within `seen_contact_m` of it below its centre of mass; an estimate's
-    # unseen parts (a bowl's inside, filled by its hulls) hold nothing up
-    seen_support: bool = True
+    # unseen parts (a bowl's inside, filled by its hulls) hold nothing up. Off: on a fresh scene set the
+    # placements it drops fall for the true objects as often as those it keeps (docs/world_model.md)
+    seen_support: bool = False
     seen_contact_m: float = 0.004
 
     def __post_init__(self):
