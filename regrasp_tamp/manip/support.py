@@ -7,9 +7,10 @@ backs: points of the other objects' seen clouds within `contact_m` of the placed
 below its centre of mass (they can hold it up), and the object's vertices within `contact_m` of the
 table top (the table is known). A placement with none rests on guesses alone.
 
-Where the object's centre of mass lies over those contacts decides nothing: the parts' unseen
-undersides and the centre of mass are estimates too, and objects that lean into a mug rest on
-contacts beside it (measured in docs/world_model.md).
+Where the object's centre of mass lies over those contacts is not asked: the parts' unseen
+undersides and the centre of mass are estimates too, and an object that leans into a mug rests on
+contacts beside it. The planner applies the check only with `world.seen_support` (off: on a fresh
+scene set it told falling placements from standing ones no better than chance, docs/world_model.md).
 
 Frames: W world (z up). The model's parts and centre of mass are in its frame O, posed by X_WO.
 """
