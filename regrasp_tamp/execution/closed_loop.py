@@ -26,7 +26,9 @@ Where the state comes from: with `knowledge="models"` from the simulator (a perf
 is assumed). With `knowledge="perceived"` (the default) the run stops after every step and looks
 again (`reperception.look_again`): the cameras' new view, each object's pose tracked by ICP from its
 last view, the held object's grasp from its tracked pose and the hand; drift is judged on that, and
-re-aims are made on shapes estimated from the new view (`world.perceive_scene`), re-plans from it.
+re-aims are made on shapes estimated from the new view (`world.perceive_scene`), checked with the
+planner's tolerances for estimates (`WorldConfig.surface_tolerance_m`, `grip_tolerance_m`), re-plans
+from it.
 The simulator's state is then only the world the next segment's physics runs in.
 """
 
