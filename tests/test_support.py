@@ -1,10 +1,10 @@
-"""`manip.support.seen_contacts`: a placement on estimated shapes must touch what the cameras saw."""
+"""`manip.support`: a placement on estimated shapes must stand on what the cameras saw."""
 
 import numpy as np
 
 from regrasp_tamp.assets.library import make_asset
 from regrasp_tamp.assets.shapes import box
-from regrasp_tamp.manip.support import seen_contacts
+from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points
 
 
 def _bar(name: str, length: float):
@@ -24,19 +24,29 @@ def _at(x: float, y: float, z: float) -> np.ndarray:
     return X
 
 
-def test_a_placement_counts_only_the_contacts_the_cameras_saw():
+def _equilibrium(model, X_WO, clouds, table_z, margin=0.0):
+    p_WC, n_W = seen_contact_points(model, X_WO, clouds, table_z)
+    p_WScm = X_WO[:3, :3] @ np.asarray(model.p_OScm, float) + X_WO[:3, 3]
+    return in_equilibrium(p_WC, n_W, p_WScm, com_margin_m=margin)
+
+
+def test_a_placement_stands_only_where_seen_contacts_carry_its_weight():
     rim = _rim_cloud(0.08, 0.06)
     long_bar, short_bar = _bar("support_test_long_bar", 0.2), _bar("support_test_short_bar", 0.1)
-    # across the rim: both ends rest on seen points
-    assert seen_contacts(long_bar, _at(0.0, 0.0, 0.062), [rim], table_z=0.0) > 0
-    # inside the rim at the rim's height: where a filled estimate of the bowl would hold it, nothing was seen
-    assert seen_contacts(short_bar, _at(0.0, 0.0, 0.062), [rim], table_z=0.0) == 0
-    # points above the bar's centre of mass do not hold it up (a rim beside it, not under it)
-    assert seen_contacts(short_bar, _at(0.0, 0.0, 0.062), [_rim_cloud(0.05, 0.078)], table_z=0.0) == 0
-    # on the table, which is known
-    assert seen_contacts(short_bar, _at(0.3, 0.0, 0.002), [rim], table_z=0.0) > 0
-    assert seen_contacts(short_bar, _at(0.3, 0.0, 0.002), [rim], table_z=None) == 0
-    # turned about z: the same bar across the rim along y still rests on it
-    X = _at(0.0, 0.0, 0.062)
-    X[:3, :3] = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
-    assert seen_contacts(long_bar, X, [rim], table_z=0.0) > 0
+    assert _equilibrium(long_bar, _at(0.0, 0.0, 0.062), [rim], 0.0, margin=0.005)  # across the rim
+    assert not _equilibrium(short_bar, _at(0.0, 0.0, 0.062), [rim], 0.0)  # on a lid nobody saw
+    # one end on the rim, the centre of mass out over the bowl: it tips in
+    assert not _equilibrium(long_bar, _at(0.15, 0.0, 0.062), [rim], 0.0)
+    assert _equilibrium(short_bar, _at(0.3, 0.0, 0.002), [rim], 0.0, margin=0.005)  # flat on the table
+    assert not _equilibrium(short_bar, _at(0.3, 0.0, 0.002), [rim], None)  # no table there
+    # the centre of mass 5 mm inside its footprint's edge (1 cm from the axis): stands, but not with 1.5 cm to spare
+    assert _equilibrium(short_bar, _at(0.3, 0.0, 0.002), [], 0.0, margin=0.005)
+    assert not _equilibrium(short_bar, _at(0.3, 0.0, 0.002), [], 0.0, margin=0.015)
+
+
+def test_the_contact_normals_push_into_the_object():
+    bar = _bar("support_test_short_bar", 0.1)
+    floor = np.stack(np.meshgrid(np.linspace(-0.04, 0.04, 9), np.linspace(-0.008, 0.008, 5), [0.0]), -1).reshape(-1, 3)
+    p_WC, n_W = seen_contact_points(bar, _at(0.0, 0.0, 0.001), [floor], None)
+    assert len(p_WC) > 4 and np.allclose(n_W, [0.0, 0.0, 1.0])
+    assert not len(seen_contact_points(bar, _at(0.0, 0.0, 0.01), [floor], None)[0])  # 1 cm above: no contact

@@ -1,16 +1,19 @@
-"""Whether a placement rests on surface the cameras saw: a check for placements on estimated shapes.
+"""Whether a placement on estimated shapes stands on what the cameras saw: a stability judge.
 
 An estimate's unseen parts are guesses: a bowl's or an open box's inside is partly filled by the
-hulls of its clusters, so an object settled onto an estimate (`contact.settle`) may rest on a lid
-that does not exist and fall in once released. `seen_contacts` counts the contacts that evidence
-backs: points of the other objects' seen clouds within `contact_m` of the placed object's parts and
-below its centre of mass (they can hold it up), and the object's vertices within `contact_m` of the
-table top (the table is known). A placement with none rests on guesses alone.
+hulls of its clusters, so an object settled onto an estimate (`contact.settle`, which only lowers
+it) may rest on a lid that does not exist, or on one corner, and fall once released.
+`seen_contact_points` collects the contacts that evidence backs: points of the other objects' seen
+clouds near the placed object's parts, each pushing along the normal of the part's face it lies
+closest to, and the object's vertices near the table top (the table is known), pushing up.
+`in_equilibrium` asks whether forces at those contacts, within Coulomb friction cones, can carry
+the object's weight at its estimated centre of mass, also with that centre moved a few millimetres
+(it is an estimate too): a small linear programme.
 
-Where the object's centre of mass lies over those contacts is not asked: the parts' unseen
-undersides and the centre of mass are estimates too, and an object that leans into a mug rests on
-contacts beside it. The planner applies the check only with `world.seen_support` (off: on a fresh
-scene set it told falling placements from standing ones no better than chance, docs/world_model.md).
+The contact distances are generous (8 mm to clouds, 2 cm to the table) because an estimate settled
+by lowering alone is often tilted by a degree or two: a 30 cm tool then touches the table at one
+end and comes to rest flat when let go. Measured against the true objects (PyBullet) on the
+placements that searches on two fresh scene sets certified, docs/world_model.md.
 
 Frames: W world (z up). The model's parts and centre of mass are in its frame O, posed by X_WO.
 """
@@ -23,30 +26,81 @@ from regrasp_tamp.manip.contact import model_polytopes
 from regrasp_tamp.object_model import ObjectModel
 
 
-def seen_contacts(model: ObjectModel, X_WO: np.ndarray, clouds_W: list[np.ndarray], table_z: float | None,
-                  contact_m: float = 0.004) -> int:
-    """How many seen contacts hold up `model` resting at X_WO (W): points of `clouds_W` (each (N, 3)
-    in W: the other objects' clouds where they are now) and the model's vertices on the table top at
-    height `table_z` (None: no table under it)."""
+def seen_contact_points(model: ObjectModel, X_WO: np.ndarray, clouds_W: list[np.ndarray], table_z: float | None,
+                        contact_m: float = 0.008, table_contact_m: float = 0.02,
+                        voxel_m: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
+    """The seen contacts that can hold up `model` resting at X_WO (W), one a `voxel_m` cell: points
+    p_WC (K, 3) and the unit normals n_W (K, 3) along which each pushes on the object. A point of
+    `clouds_W` (each (N, 3) in W: the other objects' clouds where they are now) within `contact_m`
+    of (or inside) one of the model's parts pushes against the part's face it lies closest outside
+    of; a model vertex within `table_contact_m` of the table top at height `table_z` (None: no
+    table) is pushed up."""
     X_WO = np.asarray(X_WO, float)
     R, p = X_WO[:3, :3], X_WO[:3, 3]
     polys = model_polytopes(model)
-    count = 0
+    points, normals = [], []
     if table_z is not None:
         vertices_W = np.concatenate([P.vertices for P in polys]) @ R.T + p
-        count += int(np.count_nonzero(vertices_W[:, 2] - table_z <= contact_m))
+        on = vertices_W[vertices_W[:, 2] - table_z <= table_contact_m]
+        points.append(on)
+        normals.append(np.tile([0.0, 0.0, 1.0], (len(on), 1)))
     lo = np.min([P.vertices.min(axis=0) for P in polys], axis=0) - contact_m
     hi = np.max([P.vertices.max(axis=0) for P in polys], axis=0) + contact_m
-    z_Scm = float(R[2] @ np.asarray(model.p_OScm, float))  # the centre of mass's height above O's origin, along z_W
     for cloud_W in clouds_W:
         points_O = (np.asarray(cloud_W, float) - p) @ R
         near = points_O[np.all((points_O >= lo) & (points_O <= hi), axis=1)]
-        near = near[near @ R[2] <= z_Scm]
-        if len(near):
-            # a point's distance outside a convex part is at least its largest face offset (equal by a face)
-            outside = np.min([np.max(near @ P.normals.T - P.offsets, axis=1) for P in polys], axis=0)
-            count += int(np.count_nonzero(outside <= contact_m))
-    return count
+        if not len(near):
+            continue
+        per_part = [near @ P.normals.T - P.offsets for P in polys]  # (N, F_k) face offsets
+        outside = np.stack([d.max(axis=1) for d in per_part], axis=1)  # (N, parts)
+        part = outside.argmin(axis=1)
+        keep = outside[np.arange(len(near)), part] <= contact_m
+        for k in np.unique(part[keep]):
+            sel = keep & (part == k)
+            face = per_part[k][sel].argmax(axis=1)
+            points.append(near[sel] @ R.T + p)
+            normals.append(-polys[k].normals[face] @ R.T)
+    if not points:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    points_W, normals_W = np.concatenate(points), np.concatenate(normals)
+    _, first = np.unique(np.floor(points_W / voxel_m).astype(np.int64), axis=0, return_index=True)
+    return points_W[first], normals_W[first]
 
 
-__all__ = ["seen_contacts"]
+def in_equilibrium(p_WC: np.ndarray, n_W: np.ndarray, p_WScm: np.ndarray, friction: float = 0.5,
+                   com_margin_m: float = 0.0, max_normal_force: float = 3.0, edges: int = 6) -> bool:
+    """Whether contact forces at p_WC (K, 3), each in its friction cone (coefficient `friction`,
+    `edges`-sided pyramid) about the unit normal n_W it pushes along, their normal components
+    summing to at most `max_normal_force` times the weight, can carry the object's weight acting at
+    p_WScm (W), and still do with the centre of mass moved `com_margin_m` along +-x_W and +-y_W (it
+    is an estimate). A linear feasibility problem (scipy's HiGHS) per centre of mass. (Without the
+    bound, contacts pressing on opposite sides a millimetre apart could make any torque by
+    squeezing: an object let go of rests on its contacts, nothing squeezes it.)"""
+    from scipy.optimize import linprog
+
+    if len(p_WC) < 1:
+        return False
+    n = np.asarray(n_W, float)
+    t1 = np.cross(n, [1.0, 0.0, 0.0])
+    small = np.linalg.norm(t1, axis=1) < 1e-6
+    t1[small] = np.cross(n[small], [0.0, 1.0, 0.0])
+    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    t2 = np.cross(n, t1)
+    angles = 2 * np.pi * np.arange(edges) / edges
+    rays = (n[:, None] + friction * (np.cos(angles)[None, :, None] * t1[:, None] + np.sin(angles)[None, :, None]
+                                     * t2[:, None])).reshape(-1, 3)  # (K * edges, 3)
+    at = np.repeat(np.asarray(p_WC, float), edges, axis=0)
+    shifts = [np.zeros(3)] + ([np.array(s) * com_margin_m for s in ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0))]
+                              if com_margin_m > 0 else [])
+    for shift in shifts:
+        arm = at - (np.asarray(p_WScm, float) + shift)
+        A = np.vstack([rays.T, np.cross(arm, rays).T])  # (6, K * edges)
+        b = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])  # the weight (unit), no net torque about the CoM
+        result = linprog(np.zeros(len(rays)), A_ub=np.ones((1, len(rays))), b_ub=[max_normal_force], A_eq=A, b_eq=b,
+                         bounds=(0, None), method="highs")
+        if result.status != 0:
+            return False
+    return True
+
+
+__all__ = ["in_equilibrium", "seen_contact_points"]

@@ -108,12 +108,16 @@ class WorldConfig:
     # setting, the sampler's classifier the only stability judge; on the benchmark it plans more scenes,
     # 4x faster, and executes as many (docs/world_model.md). With the true models `certification` decides.
     physics_checks: bool = False
-    # A placement must touch what the cameras saw (`manip.support.seen_contacts`): a point of another
-    # object's cloud, or the table, within `seen_contact_m` of it below its centre of mass; an estimate's
-    # unseen parts (a bowl's inside, filled by its hulls) hold nothing up. Off: on a fresh scene set the
-    # placements it drops fall for the true objects as often as those it keeps (docs/world_model.md)
-    seen_support: bool = False
-    seen_contact_m: float = 0.004
+    # A placement must stand on what the cameras saw (`manip.support`): forces at the seen contacts (other
+    # objects' cloud points within `seen_contact_m` of it, its vertices within `seen_table_contact_m` of the
+    # table), in friction cones, must carry its weight at its estimated centre of mass, also moved
+    # `seen_com_margin_m` along x and y. An estimate's unseen parts (a bowl's inside, filled by its
+    # hulls) hold nothing up; a placement settled onto one corner tips over (docs/world_model.md)
+    seen_support: bool = True
+    seen_contact_m: float = 0.008
+    seen_table_contact_m: float = 0.02
+    seen_com_margin_m: float = 0.003
+    seen_friction: float = 0.5
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
@@ -124,7 +128,11 @@ class WorldConfig:
                                       "a distance >= 0 (m)"),
                  grip_tolerance_m=(math.isfinite(self.grip_tolerance_m) and self.grip_tolerance_m >= 0,
                                    "a distance >= 0 (m)"),
-                 seen_contact_m=(_positive(self.seen_contact_m), "a positive distance (m)"))
+                 seen_contact_m=(_positive(self.seen_contact_m), "a positive distance (m)"),
+                 seen_table_contact_m=(_positive(self.seen_table_contact_m), "a positive distance (m)"),
+                 seen_com_margin_m=(math.isfinite(self.seen_com_margin_m) and self.seen_com_margin_m >= 0,
+                                    "a distance >= 0 (m)"),
+                 seen_friction=(_positive(self.seen_friction), "a positive friction coefficient"))
 
     def estimate_config(self) -> EstimateConfig:
         return EstimateConfig(shape=self.shape, max_parts=self.max_parts, split_rise_m=self.split_rise_m,

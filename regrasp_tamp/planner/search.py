@@ -24,7 +24,7 @@ import numpy as np
 from regrasp_tamp.manip.collision import CollisionWorld
 from regrasp_tamp.manip.contact import settle_all
 from regrasp_tamp.manip.operations import GraspOperation, OperationChecker, OperationConfig
-from regrasp_tamp.manip.support import seen_contacts
+from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points
 from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, MIN_SUPPORT_POINTS
 from regrasp_tamp.plan import TABLE, Node, Placement, Support
 from regrasp_tamp.planner.certification import PhysicsCertification
@@ -65,7 +65,7 @@ class RegraspSearch:
     object's partial cloud (W) and the pose X_WO it was observed at. `perceived`: the models are
     estimates from those clouds, whose surfaces lie outside the true ones: the robot may come
     `world.surface_tolerance_m` into them, the fingers `world.grip_tolerance_m` farther into the one
-    they close on, and with `world.seen_support` a placement must touch seen surface (`supported`)."""
+    they close on, and with `world.seen_support` a placement must stand on seen surface (`supported`)."""
 
     def __init__(self, scene: Scene, sampler: Sampler, models: dict[str, ObjectModel], config: PlannerConfig,
                  seed: int, deadline: float, timer: StageTimer, clouds_W: dict[str, np.ndarray],
@@ -99,7 +99,7 @@ class RegraspSearch:
                                   self.certification, self, world, checker, timer)
         self.realiser = PlanRealiser(scene, config.certification, self.graph, self.certification, motion, world)
         self.unusable = unusable_objects(clouds_W)
-        self.seen_contact_m = estimates.seen_contact_m if perceived and estimates.seen_support else None
+        self.seen_support = estimates if perceived and estimates.seen_support else None
         self._resting: dict[str, list[np.ndarray]] = {}
 
     @property
@@ -226,15 +226,20 @@ class RegraspSearch:
             yield child
 
     def supported(self, node: Node, placement: Placement) -> bool:
-        """Whether `placement` touches seen surface (`manip.support.seen_contacts`: the other objects'
-        clouds where they are at `node`, or the table); always with no `seen_contact_m`."""
-        if self.seen_contact_m is None:
+        """Whether `placement` stands on seen surface (`manip.support`: forces at its contacts with the
+        other objects' clouds where they are at `node`, and with the table, carry its weight at the
+        estimated centre of mass); always without `world.seen_support` or with the true models."""
+        c = self.seen_support
+        if c is None:
             return True
         with self.timer.time("nodes"):
+            model, X_WO = self.models[placement.object_name], placement.X_WO
             clouds = [self.placements.cloud_at(name, X) for name, X in node.poses.items()
                       if name != placement.object_name]
-            return seen_contacts(self.models[placement.object_name], placement.X_WO, clouds,
-                                 float(self.scene.X_WT[2, 3]), self.seen_contact_m) > 0
+            p_WC, n_W = seen_contact_points(model, X_WO, clouds, float(self.scene.X_WT[2, 3]), c.seen_contact_m,
+                                            c.seen_table_contact_m)
+            p_WScm = X_WO[:3, :3] @ np.asarray(model.p_OScm, float) + X_WO[:3, 3]
+            return in_equilibrium(p_WC, n_W, p_WScm, c.seen_friction, c.seen_com_margin_m)
 
     def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
         """The grasps a placement of `mover` should suit, most binding first: the held grasp for the
