@@ -127,27 +127,25 @@ def main() -> None:
         evaluate_main(args)
 
 
-JUDGES = {  # name: (contact_m, table_contact_m, com_margin_m) of `manip.support`; the planner's default first
-    "equilibrium 8 mm / 2 cm, margin 3 mm": (0.008, 0.02, 0.003),
-    "equilibrium 4 mm / 2 cm, margin 3 mm": (0.004, 0.02, 0.003),
-    "equilibrium 12 mm / 2 cm, margin 3 mm": (0.012, 0.02, 0.003),
-    "equilibrium 8 mm / 1 cm, margin 3 mm": (0.008, 0.01, 0.003),
-    "equilibrium 8 mm / 2 cm, margin 0": (0.008, 0.02, 0.0),
-    "equilibrium 8 mm / 2 cm, margin 6 mm": (0.008, 0.02, 0.006),
+JUDGES = {  # name: (contact_m, table_contact_m, com_margin_m, tilt_deg) of `manip.support.stands_on_seen`
+    "8 mm / 2 cm, margin 3 mm, tilt 5 deg (the planner's)": (0.008, 0.02, 0.003, 5.0),
+    "8 mm / 2 cm, margin 3 mm, tilt 0": (0.008, 0.02, 0.003, 0.0),
+    "8 mm / 2 cm, margin 3 mm, tilt 8 deg": (0.008, 0.02, 0.003, 8.0),
+    "4 mm / 2 cm, margin 3 mm, tilt 5 deg": (0.004, 0.02, 0.003, 5.0),
+    "12 mm / 2 cm, margin 3 mm, tilt 5 deg": (0.012, 0.02, 0.003, 5.0),
+    "8 mm / 1 cm, margin 3 mm, tilt 5 deg": (0.008, 0.01, 0.003, 5.0),
+    "8 mm / 2 cm, margin 0, tilt 5 deg": (0.008, 0.02, 0.0, 5.0),
 }
 
 
 def verdicts(r: dict) -> dict[str, bool]:
     """Each judge's verdict on the recorded placement `r`, as `RegraspSearch.supported` judges it."""
-    from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points
+    from regrasp_tamp.manip.support import stands_on_seen
 
     clouds = list(r["clouds_W"].values())
-    p_WScm = r["X_WO"][:3, :3] @ np.asarray(r["model"].p_OScm, float) + r["X_WO"][:3, 3]
-    out = {}
-    for name, (contact_m, table_contact_m, margin) in JUDGES.items():
-        p_WC, n_W = seen_contact_points(r["model"], r["X_WO"], clouds, r["table_z"], contact_m, table_contact_m)
-        out[name] = in_equilibrium(p_WC, n_W, p_WScm, com_margin_m=margin)
-    return out
+    return {name: stands_on_seen(r["model"], r["X_WO"], clouds, r["table_z"], contact_m=contact_m,
+                                 table_contact_m=table_contact_m, com_margin_m=margin, tilt_deg=tilt)
+            for name, (contact_m, table_contact_m, margin, tilt) in JUDGES.items()}
 
 
 def evaluate_main(args) -> None:

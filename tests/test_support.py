@@ -4,7 +4,7 @@ import numpy as np
 
 from regrasp_tamp.assets.library import make_asset
 from regrasp_tamp.assets.shapes import box
-from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points
+from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points, stands_on_seen
 
 
 def _bar(name: str, length: float):
@@ -50,3 +50,11 @@ def test_the_contact_normals_push_into_the_object():
     p_WC, n_W = seen_contact_points(bar, _at(0.0, 0.0, 0.001), [floor], None)
     assert len(p_WC) > 4 and np.allclose(n_W, [0.0, 0.0, 1.0])
     assert not len(seen_contact_points(bar, _at(0.0, 0.0, 0.01), [floor], None)[0])  # 1 cm above: no contact
+
+
+def test_a_tall_placement_needs_a_base_that_a_small_tilt_does_not_leave():
+    post = make_asset("support_test_post", "post", "object", "test", [box([0.03, 0.03, 0.3], [0.0, 0.0, 0.15], 500.0)])
+    upright = _at(0.3, 0.0, 0.002)  # a 3 x 3 cm post 30 cm tall: 5 deg moves its centre of mass 1.3 cm
+    assert stands_on_seen(post, upright, [], 0.0, tilt_deg=0.0)
+    assert not stands_on_seen(post, upright, [], 0.0, tilt_deg=5.0)
+    assert stands_on_seen(_bar("support_test_short_bar", 0.1), upright, [], 0.0, tilt_deg=5.0)  # lying flat

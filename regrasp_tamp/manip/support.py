@@ -8,7 +8,8 @@ clouds near the placed object's parts, each pushing along the normal of the part
 closest to, and the object's vertices near the table top (the table is known), pushing up.
 `in_equilibrium` asks whether forces at those contacts, within Coulomb friction cones, can carry
 the object's weight at its estimated centre of mass, also with that centre moved a few millimetres
-(it is an estimate too): a small linear programme.
+(it is an estimate too): a small linear programme. `stands_on_seen` composes the two and widens
+the margin with the centre of mass's height, as a tilt of a few degrees would move it.
 
 The contact distances are generous (8 mm to clouds, 2 cm to the table) because an estimate settled
 by lowering alone is often tilted by a degree or two: a 30 cm tool then touches the table at one
@@ -103,4 +104,21 @@ def in_equilibrium(p_WC: np.ndarray, n_W: np.ndarray, p_WScm: np.ndarray, fricti
     return True
 
 
-__all__ = ["in_equilibrium", "seen_contact_points"]
+def stands_on_seen(model: ObjectModel, X_WO: np.ndarray, clouds_W: list[np.ndarray], table_z: float | None, *,
+                   contact_m: float = 0.008, table_contact_m: float = 0.02, friction: float = 0.5,
+                   com_margin_m: float = 0.003, tilt_deg: float = 5.0) -> bool:
+    """Whether `model` at X_WO (W) stands on its seen contacts (`seen_contact_points`): in equilibrium
+    (`in_equilibrium`) with its estimated centre of mass moved `com_margin_m` plus its height h above
+    the lowest contact times tan(`tilt_deg`) along x and y, which is where the centre of mass goes
+    when the object leans `tilt_deg` further over (the estimate's orientation and settling are off
+    by a few degrees; a tall placement needs a wider base than a flat one)."""
+    X_WO = np.asarray(X_WO, float)
+    p_WC, n_W = seen_contact_points(model, X_WO, clouds_W, table_z, contact_m, table_contact_m)
+    if not len(p_WC):
+        return False
+    p_WScm = X_WO[:3, :3] @ np.asarray(model.p_OScm, float) + X_WO[:3, 3]
+    height = max(float(p_WScm[2] - p_WC[:, 2].min()), 0.0)
+    return in_equilibrium(p_WC, n_W, p_WScm, friction, com_margin_m + height * np.tan(np.radians(tilt_deg)))
+
+
+__all__ = ["in_equilibrium", "seen_contact_points", "stands_on_seen"]

@@ -111,13 +111,15 @@ class WorldConfig:
     # A placement must stand on what the cameras saw (`manip.support`): forces at the seen contacts (other
     # objects' cloud points within `seen_contact_m` of it, its vertices within `seen_table_contact_m` of the
     # table), in friction cones, must carry its weight at its estimated centre of mass, also moved
-    # `seen_com_margin_m` along x and y. An estimate's unseen parts (a bowl's inside, filled by its
-    # hulls) hold nothing up; a placement settled onto one corner tips over (docs/world_model.md)
+    # `seen_com_margin_m` plus its height above the lowest contact times tan(`seen_tilt_deg`) along x and y.
+    # An estimate's unseen parts (a bowl's inside, filled by its hulls) hold nothing up; a placement
+    # settled onto one corner tips over; a tall one needs a wider base (docs/world_model.md)
     seen_support: bool = True
     seen_contact_m: float = 0.008
     seen_table_contact_m: float = 0.02
     seen_com_margin_m: float = 0.003
     seen_friction: float = 0.5
+    seen_tilt_deg: float = 5.0
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
@@ -132,7 +134,9 @@ class WorldConfig:
                  seen_table_contact_m=(_positive(self.seen_table_contact_m), "a positive distance (m)"),
                  seen_com_margin_m=(math.isfinite(self.seen_com_margin_m) and self.seen_com_margin_m >= 0,
                                     "a distance >= 0 (m)"),
-                 seen_friction=(_positive(self.seen_friction), "a positive friction coefficient"))
+                 seen_friction=(_positive(self.seen_friction), "a positive friction coefficient"),
+                 seen_tilt_deg=(math.isfinite(self.seen_tilt_deg) and 0 <= self.seen_tilt_deg < 90,
+                                "an angle in [0, 90) degrees"))
 
     def estimate_config(self) -> EstimateConfig:
         return EstimateConfig(shape=self.shape, max_parts=self.max_parts, split_rise_m=self.split_rise_m,

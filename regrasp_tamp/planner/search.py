@@ -24,7 +24,7 @@ import numpy as np
 from regrasp_tamp.manip.collision import CollisionWorld
 from regrasp_tamp.manip.contact import settle_all
 from regrasp_tamp.manip.operations import GraspOperation, OperationChecker, OperationConfig
-from regrasp_tamp.manip.support import in_equilibrium, seen_contact_points
+from regrasp_tamp.manip.support import stands_on_seen
 from regrasp_tamp.placement.sampler import MIN_OBJECT_POINTS, MIN_SUPPORT_POINTS
 from regrasp_tamp.plan import TABLE, Node, Placement, Support
 from regrasp_tamp.planner.certification import PhysicsCertification
@@ -226,20 +226,20 @@ class RegraspSearch:
             yield child
 
     def supported(self, node: Node, placement: Placement) -> bool:
-        """Whether `placement` stands on seen surface (`manip.support`: forces at its contacts with the
-        other objects' clouds where they are at `node`, and with the table, carry its weight at the
-        estimated centre of mass); always without `world.seen_support` or with the true models."""
+        """Whether `placement` stands on seen surface (`manip.support.stands_on_seen`: forces at its
+        contacts with the other objects' clouds where they are at `node`, and with the table, carry its
+        weight at the estimated centre of mass); always without `world.seen_support` or with the true
+        models."""
         c = self.seen_support
         if c is None:
             return True
         with self.timer.time("nodes"):
-            model, X_WO = self.models[placement.object_name], placement.X_WO
             clouds = [self.placements.cloud_at(name, X) for name, X in node.poses.items()
                       if name != placement.object_name]
-            p_WC, n_W = seen_contact_points(model, X_WO, clouds, float(self.scene.X_WT[2, 3]), c.seen_contact_m,
-                                            c.seen_table_contact_m)
-            p_WScm = X_WO[:3, :3] @ np.asarray(model.p_OScm, float) + X_WO[:3, 3]
-            return in_equilibrium(p_WC, n_W, p_WScm, c.seen_friction, c.seen_com_margin_m)
+            return stands_on_seen(self.models[placement.object_name], placement.X_WO, clouds,
+                                  float(self.scene.X_WT[2, 3]), contact_m=c.seen_contact_m,
+                                  table_contact_m=c.seen_table_contact_m, friction=c.seen_friction,
+                                  com_margin_m=c.seen_com_margin_m, tilt_deg=c.seen_tilt_deg)
 
     def constraining_grasps(self, node: Node, mover: str) -> list[Grasp]:
         """The grasps a placement of `mover` should suit, most binding first: the held grasp for the
