@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from regrasp_tamp.bench.benchmark import BENCH_SEED
+
 MAX_PER_SCENE = 80  # the oracle takes about a second a placement
 
 
@@ -88,47 +90,25 @@ def scene_records(scene, sampler, time_limit: float) -> list[dict]:
 
 
 def record_main(args) -> None:
-    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR, BENCH_SEED, benchmark_scenes
+    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR, benchmark_scenes
     from regrasp_tamp.placement import make_sampler
 
     fresh = args.scene_seed != BENCH_SEED
     directory = Path("out") / f"bench_scenes_seed{args.scene_seed}" if fresh else BENCH_SCENES_DIR
     scenes = benchmark_scenes(args.scenes, directory, args.scene_seed)
-    sampler, rows = make_sampler("learned"), []
-    done = set()
+    sampler, state = make_sampler("learned"), {"scenes_done": [], "rows": []}
     if args.out.exists():  # resume after a kill
-        rows = pickle.loads(args.out.read_bytes())
-        done = {r["scene"] for r in rows} | set(pickle.loads(args.out.with_suffix(".done").read_bytes())
-                                                if args.out.with_suffix(".done").exists() else [])
+        state = pickle.loads(args.out.read_bytes())
     for scene in tqdm(scenes, desc="scenes", unit="scene"):
-        if scene.name in done:
+        if scene.name in state["scenes_done"]:
             continue
-        rows += scene_records(scene, sampler, args.time_limit)
-        done.add(scene.name)
-        args.out.write_bytes(pickle.dumps(rows))
-        args.out.with_suffix(".done").write_bytes(pickle.dumps(sorted(done)))
-
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    rec = sub.add_parser("record")
-    rec.add_argument("--scenes", type=int, default=30)
-    rec.add_argument("--scene-seed", type=int, default=2021)
-    rec.add_argument("--time-limit", type=float, default=30.0)
-    rec.add_argument("--out", type=Path, required=True)
-    ev = sub.add_parser("evaluate")
-    ev.add_argument("records", type=Path, nargs="+")
-    ev.add_argument("--json", type=Path)
-    args = parser.parse_args()
-    if args.command == "record":
-        record_main(args)
-    else:
-        evaluate_main(args)
+        state["rows"] += scene_records(scene, sampler, args.time_limit)
+        state["scenes_done"].append(scene.name)
+        args.out.write_bytes(pickle.dumps(state))
 
 
 JUDGES = {  # name: (contact_m, table_contact_m, com_margin_m, tilt_deg) of `manip.support.stands_on_seen`
-    "8 mm / 2 cm, margin 3 mm, tilt 5 deg (the planner's)": (0.008, 0.02, 0.003, 5.0),
+    "8 mm / 2 cm, margin 3 mm, tilt 5 deg (the world.seen_* defaults)": (0.008, 0.02, 0.003, 5.0),
     "8 mm / 2 cm, margin 3 mm, tilt 0": (0.008, 0.02, 0.003, 0.0),
     "8 mm / 2 cm, margin 3 mm, tilt 8 deg": (0.008, 0.02, 0.003, 8.0),
     "4 mm / 2 cm, margin 3 mm, tilt 5 deg": (0.004, 0.02, 0.003, 5.0),
@@ -149,7 +129,7 @@ def verdicts(r: dict) -> dict[str, bool]:
 
 
 def evaluate_main(args) -> None:
-    rows = [r for path in args.records for r in pickle.loads(path.read_bytes())]
+    rows = [r for path in args.records for r in pickle.loads(path.read_bytes())["rows"]]
     for r in tqdm(rows, desc="placements", unit="placement"):
         r["verdicts"] = verdicts(r)
     summary = {}
@@ -165,6 +145,24 @@ def evaluate_main(args) -> None:
     if args.json:
         args.json.write_text(json.dumps({"records": [str(p) for p in args.records], "placements": len(rows),
                                          "summary": summary}, indent=1))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    rec = sub.add_parser("record")
+    rec.add_argument("--scenes", type=int, default=30)
+    rec.add_argument("--scene-seed", type=int, default=BENCH_SEED)
+    rec.add_argument("--time-limit", type=float, default=30.0)
+    rec.add_argument("--out", type=Path, required=True)
+    ev = sub.add_parser("evaluate")
+    ev.add_argument("records", type=Path, nargs="+")
+    ev.add_argument("--json", type=Path)
+    args = parser.parse_args()
+    if args.command == "record":
+        record_main(args)
+    else:
+        evaluate_main(args)
 
 
 if __name__ == "__main__":

@@ -13,8 +13,9 @@ the margin with the centre of mass's height, as a tilt of a few degrees would mo
 
 The contact distances are generous (8 mm to clouds, 2 cm to the table) because an estimate settled
 by lowering alone is often tilted by a degree or two: a 30 cm tool then touches the table at one
-end and comes to rest flat when let go. Measured against the true objects (PyBullet) on the
-placements that searches on two fresh scene sets certified, docs/world_model.md.
+end and comes to rest flat when let go. The planner applies the check only with
+`world.seen_support` (off: against the true objects it keeps standing placements 2-3 times as
+often as falling ones, but on a fresh scene set its plans executed no more; docs/world_model.md).
 
 Frames: W world (z up). The model's parts and centre of mass are in its frame O, posed by X_WO.
 """
@@ -22,6 +23,7 @@ Frames: W world (z up). The model's parts and centre of mass are in its frame O,
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import linprog
 
 from regrasp_tamp.manip.contact import model_polytopes
 from regrasp_tamp.object_model import ObjectModel
@@ -77,8 +79,6 @@ def in_equilibrium(p_WC: np.ndarray, n_W: np.ndarray, p_WScm: np.ndarray, fricti
     is an estimate). A linear feasibility problem (scipy's HiGHS) per centre of mass. (Without the
     bound, contacts pressing on opposite sides a millimetre apart could make any torque by
     squeezing: an object let go of rests on its contacts, nothing squeezes it.)"""
-    from scipy.optimize import linprog
-
     if len(p_WC) < 1:
         return False
     n = np.asarray(n_W, float)

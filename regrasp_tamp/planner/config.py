@@ -113,8 +113,10 @@ class WorldConfig:
     # table), in friction cones, must carry its weight at its estimated centre of mass, also moved
     # `seen_com_margin_m` plus its height above the lowest contact times tan(`seen_tilt_deg`) along x and y.
     # An estimate's unseen parts (a bowl's inside, filled by its hulls) hold nothing up; a placement
-    # settled onto one corner tips over; a tall one needs a wider base (docs/world_model.md)
-    seen_support: bool = True
+    # settled onto one corner tips over; a tall one needs a wider base. Off: against the true objects it keeps
+    # placements that stand 2-3 times as often as those that fall, but on a fresh scene set it planned fewer
+    # scenes, 4x slower, and executed no more (docs/world_model.md)
+    seen_support: bool = False
     seen_contact_m: float = 0.008
     seen_table_contact_m: float = 0.02
     seen_com_margin_m: float = 0.003
