@@ -2,8 +2,8 @@
 
 `record`: for each scene (the first N benchmark scenes, or a fresh set with `--scene-seed`), plan
 from perception with the learned sampler and keep every placement the search certifies (up to 80 a
-scene), with what a judge may see: the placed object's estimate, its pose, its support's estimate
-and pose, the support's seen cloud where it is, and the sampler's score. Each placement is then
+scene), with what a judge may see: the placed object's estimate and pose, the other objects' seen
+clouds and poses at the node, and the sampler's score. Each placement is then
 released on the *true* objects in the PyBullet oracle (the dataset's protocol, in the true frames
 X_WO = X_WOe X_OeO): its label. Written to a pickle.
 
@@ -24,7 +24,14 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from regrasp_tamp.bench.benchmark import BENCH_SEED
+import regrasp_tamp.planner.solve as solve_module
+from regrasp_tamp.assets.user import true_models
+from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR, BENCH_SEED, benchmark_scenes
+from regrasp_tamp.manip.support import stands_on_seen
+from regrasp_tamp.physics.bullet import bullet_oracle
+from regrasp_tamp.placement import make_sampler
+from regrasp_tamp.planner import solve_regrasp
+from regrasp_tamp.planner.search import RegraspSearch
 
 MAX_PER_SCENE = 80  # the oracle takes about a second a placement
 
@@ -32,10 +39,6 @@ MAX_PER_SCENE = 80  # the oracle takes about a second a placement
 def recorded_placements(scene, sampler, time_limit: float) -> tuple[list[dict], dict]:
     """Plan `scene`, recording every certified placement (all let through) with what a judge sees;
     and the perceived scene's X_OeO."""
-    import regrasp_tamp.planner.solve as solve_module
-    from regrasp_tamp.planner import solve_regrasp
-    from regrasp_tamp.planner.search import RegraspSearch
-
     records, seen = [], {}
     perceive, supported = solve_module.perceive_scene, RegraspSearch.supported
 
@@ -51,10 +54,7 @@ def recorded_placements(scene, sampler, time_limit: float) -> tuple[list[dict], 
             records.append({
                 "object": mover, "support": support.name, "on_table": bool(support.is_table),
                 "X_WO": np.asarray(placement.X_WO, float), "score": float(placement.score),
-                "model": search.models[mover],
-                "support_model": None if support.is_table else search.models[support.name],
-                "X_WS": None if support.is_table else np.asarray(node.poses[support.name], float),
-                "clouds_W": clouds, "table_z": float(search.scene.X_WT[2, 3]),
+                "model": search.models[mover], "clouds_W": clouds, "table_z": float(search.scene.X_WT[2, 3]),
                 "poses": dict(node.poses)})
         return True
 
@@ -67,9 +67,6 @@ def recorded_placements(scene, sampler, time_limit: float) -> tuple[list[dict], 
 
 
 def scene_records(scene, sampler, time_limit: float) -> list[dict]:
-    from regrasp_tamp.assets.user import true_models
-    from regrasp_tamp.physics.bullet import bullet_oracle
-
     records, X_OeO = recorded_placements(scene, sampler, time_limit)
     models, oracle, out, keys = true_models(scene), bullet_oracle(), [], set()
     for r in records:
@@ -90,9 +87,6 @@ def scene_records(scene, sampler, time_limit: float) -> list[dict]:
 
 
 def record_main(args) -> None:
-    from regrasp_tamp.bench.benchmark import BENCH_SCENES_DIR, benchmark_scenes
-    from regrasp_tamp.placement import make_sampler
-
     fresh = args.scene_seed != BENCH_SEED
     directory = Path("out") / f"bench_scenes_seed{args.scene_seed}" if fresh else BENCH_SCENES_DIR
     scenes = benchmark_scenes(args.scenes, directory, args.scene_seed)
@@ -120,8 +114,6 @@ JUDGES = {  # name: (contact_m, table_contact_m, com_margin_m, tilt_deg) of `man
 
 def verdicts(r: dict) -> dict[str, bool]:
     """Each judge's verdict on the recorded placement `r`, as `RegraspSearch.supported` judges it."""
-    from regrasp_tamp.manip.support import stands_on_seen
-
     clouds = list(r["clouds_W"].values())
     return {name: stands_on_seen(r["model"], r["X_WO"], clouds, r["table_z"], contact_m=contact_m,
                                  table_contact_m=table_contact_m, com_margin_m=margin, tilt_deg=tilt)
