@@ -122,6 +122,12 @@ class WorldConfig:
     seen_com_margin_m: float = 0.003
     seen_friction: float = 0.5
     seen_tilt_deg: float = 5.0
+    # On the table, a placement only on the face the object was seen resting on (turned about z): its
+    # estimate's other faces are guesses (the completion's vertical walls, the hull of a curved top); of
+    # the certified table placements of two fresh scene sets, 10 % of those on the seen face fell for the
+    # true objects, 82 % of the others (docs/world_model.md)
+    observed_face_only: bool = False
+    observed_face_deg: float = 15.0
 
     def __post_init__(self):
         _require("world", shape=(self.shape in SHAPES, f"one of {', '.join(SHAPES)}, not {self.shape!r}"),
@@ -138,7 +144,9 @@ class WorldConfig:
                                     "a distance >= 0 (m)"),
                  seen_friction=(_positive(self.seen_friction), "a positive friction coefficient"),
                  seen_tilt_deg=(math.isfinite(self.seen_tilt_deg) and 0 <= self.seen_tilt_deg < 90,
-                                "an angle in [0, 90) degrees"))
+                                "an angle in [0, 90) degrees"),
+                 observed_face_deg=(math.isfinite(self.observed_face_deg) and 0 < self.observed_face_deg < 90,
+                                    "an angle in (0, 90) degrees"))
 
     def estimate_config(self) -> EstimateConfig:
         return EstimateConfig(shape=self.shape, max_parts=self.max_parts, split_rise_m=self.split_rise_m,

@@ -99,7 +99,7 @@ class RegraspSearch:
                                   self.certification, self, world, checker, timer)
         self.realiser = PlanRealiser(scene, config.certification, self.graph, self.certification, motion, world)
         self.unusable = unusable_objects(clouds_W)
-        self.seen_support = estimates if perceived and estimates.seen_support else None
+        self.estimates = estimates if perceived else None
         self._resting: dict[str, list[np.ndarray]] = {}
 
     @property
@@ -226,17 +226,26 @@ class RegraspSearch:
             yield child
 
     def supported(self, node: Node, placement: Placement) -> bool:
-        """Whether `placement` stands on seen surface (`manip.support.stands_on_seen`: forces at its
-        contacts with the other objects' clouds where they are at `node`, and with the table, carry its
-        weight at the estimated centre of mass); always without `world.seen_support` or with the true
-        models."""
-        c = self.seen_support
+        """Planning from estimates, whether `placement` rests as the evidence allows: on the table,
+        with `world.observed_face_only`, only on the face the object was seen resting on (z of its
+        estimated frame, vertical when it was seen, within `world.observed_face_deg` of up; its
+        other faces are the completion's walls and the cloud's hull, guesses); with
+        `world.seen_support`, standing on seen surface (`manip.support.stands_on_seen`: forces at its
+        contacts with the other objects' clouds where they are at `node`, and with the table, carry
+        its weight at the estimated centre of mass). Always with the true models."""
+        c = self.estimates
         if c is None:
+            return True
+        X_WO = placement.X_WO
+        if c.observed_face_only and placement.support.is_table \
+                and X_WO[2, 2] < np.cos(np.radians(c.observed_face_deg)):
+            return False
+        if not c.seen_support:
             return True
         with self.timer.time("nodes"):
             clouds = [self.placements.cloud_at(name, X) for name, X in node.poses.items()
                       if name != placement.object_name]
-            return stands_on_seen(self.models[placement.object_name], placement.X_WO, clouds,
+            return stands_on_seen(self.models[placement.object_name], X_WO, clouds,
                                   float(self.scene.X_WT[2, 3]), contact_m=c.seen_contact_m,
                                   table_contact_m=c.seen_table_contact_m, friction=c.seen_friction,
                                   com_margin_m=c.seen_com_margin_m, tilt_deg=c.seen_tilt_deg)
