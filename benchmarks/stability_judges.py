@@ -7,8 +7,9 @@ clouds and poses at the node, and the sampler's score. Each placement is then
 released on the *true* objects in the PyBullet oracle (the dataset's protocol, in the true frames
 X_WO = X_WOe X_OeO): its label. Written to a pickle.
 
-`evaluate`: the judges of `manip.support` on the recorded placements: per judge, kept and dropped
-against stable and fell, on the table and on other objects.
+`evaluate`: the judges of `manip.support`, and the observed-face rule for the table, on the
+recorded placements: per judge, kept and dropped against stable and fell, on the table and on
+other objects.
 
     .venv/bin/python benchmarks/stability_judges.py record --scenes 20 --scene-seed S --out P.pkl
     .venv/bin/python benchmarks/stability_judges.py evaluate P.pkl [P2.pkl ...] [--json OUT]
@@ -112,12 +113,17 @@ JUDGES = {  # name: (contact_m, table_contact_m, com_margin_m, tilt_deg) of `man
 }
 
 
+OBSERVED_FACE = "observed face only (world.observed_face_only, 15 deg)"
+
+
 def verdicts(r: dict) -> dict[str, bool]:
     """Each judge's verdict on the recorded placement `r`, as `RegraspSearch.supported` judges it."""
     clouds = list(r["clouds_W"].values())
-    return {name: stands_on_seen(r["model"], r["X_WO"], clouds, r["table_z"], contact_m=contact_m,
-                                 table_contact_m=table_contact_m, com_margin_m=margin, tilt_deg=tilt)
-            for name, (contact_m, table_contact_m, margin, tilt) in JUDGES.items()}
+    out = {name: stands_on_seen(r["model"], r["X_WO"], clouds, r["table_z"], contact_m=contact_m,
+                                table_contact_m=table_contact_m, com_margin_m=margin, tilt_deg=tilt)
+           for name, (contact_m, table_contact_m, margin, tilt) in JUDGES.items()}
+    out[OBSERVED_FACE] = not r["on_table"] or r["X_WO"][2, 2] >= np.cos(np.radians(15.0))
+    return out
 
 
 def evaluate_main(args) -> None:
@@ -125,7 +131,7 @@ def evaluate_main(args) -> None:
     for r in tqdm(rows, desc="placements", unit="placement"):
         r["verdicts"] = verdicts(r)
     summary = {}
-    for name in JUDGES:
+    for name in [*JUDGES, OBSERVED_FACE]:
         summary[name] = {}
         for where, on_table in (("on the table", True), ("on objects", False)):
             sel = [r for r in rows if r["on_table"] == on_table]

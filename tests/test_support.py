@@ -58,3 +58,25 @@ def test_a_tall_placement_needs_a_base_that_a_small_tilt_does_not_leave():
     assert stands_on_seen(post, upright, [], 0.0, tilt_deg=0.0)
     assert not stands_on_seen(post, upright, [], 0.0, tilt_deg=5.0)
     assert stands_on_seen(_bar("support_test_short_bar", 0.1), upright, [], 0.0, tilt_deg=5.0)  # lying flat
+
+
+def test_the_planner_keeps_table_placements_on_the_observed_face_only_when_asked():
+    from types import SimpleNamespace
+
+    from regrasp_tamp.plan import Placement, Support
+    from regrasp_tamp.planner.config import WorldConfig
+    from regrasp_tamp.planner.search import RegraspSearch
+
+    on_side = _at(0.4, 0.0, 0.01)
+    on_side[:3, :3] = [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]  # turned 90 deg about x
+    upright, table, mug = _at(0.4, 0.0, 0.0), Support.table(), Support("mug")
+
+    def supported(config, X_WO, support):
+        search = SimpleNamespace(estimates=config)
+        return RegraspSearch.supported(search, None, Placement("spoon", support, X_WO, 1.0))
+
+    only = WorldConfig(observed_face_only=True, seen_support=False)
+    assert supported(only, upright, table) and supported(only, on_side, mug)
+    assert not supported(only, on_side, table)
+    assert supported(WorldConfig(seen_support=False), on_side, table)  # off: any face
+    assert supported(None, on_side, table)  # the true models: no such restriction
