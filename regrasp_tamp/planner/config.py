@@ -125,7 +125,8 @@ class WorldConfig:
     # On the table, a placement only on the face the object was seen resting on (turned about z): its
     # estimate's other faces are guesses (the completion's vertical walls, the hull of a curved top); of
     # the certified table placements of two fresh scene sets, 10 % of those on the seen face fell for the
-    # true objects, 82 % of the others (docs/world_model.md)
+    # true objects, 82 % of the others. Off: it takes the turn-overs on the table away, and on a third
+    # fresh set it planned fewer scenes and executed no more (docs/world_model.md)
     observed_face_only: bool = False
     observed_face_deg: float = 15.0
 
