@@ -24,10 +24,18 @@ def data(tmp_path_factory):
 
 
 def torchrun(world_size: int, data, out) -> subprocess.CompletedProcess:
-    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    # Loopback only (gloo would otherwise pick the host's interface); a faulthandler dump if a rank aborts.
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "GLOO_SOCKET_IFNAME": "lo", "PYTHONFAULTHANDLER": "1"}
     command = [sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc-per-node={world_size}",
                "-m", "regrasp_tamp.cli", *ARGS, "--data", str(data), "--out", str(out)]
     return subprocess.run(command, env=env, capture_output=True, text=True, timeout=300)
+
+
+def failure(run: subprocess.CompletedProcess) -> str:
+    """The lines of a failed run's stderr that say why (a rank's abort is far above the launcher's summary)."""
+    lines = run.stderr.splitlines()
+    why = [line for line in lines if any(k in line for k in ("Error", "error", "Fatal", "abort", "File \""))]
+    return "\n".join(why[:60] + ["..."] + lines[-15:])
 
 
 def weights(path):
@@ -37,7 +45,7 @@ def weights(path):
 def test_two_processes_give_the_same_weights_twice_and_not_the_one_process_ones(data, tmp_path):
     runs = [torchrun(2, data, tmp_path / f"run{i}" / "c.pt") for i in range(2)]
     for run in runs:
-        assert run.returncode == 0, run.stderr[-2000:]
+        assert run.returncode == 0, failure(run)
     assert run.stdout.count("trained classifier: 3 steps") == 1  # rank 0 reports
     a, b = weights(tmp_path / "run0" / "c.pt"), weights(tmp_path / "run1" / "c.pt")
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
