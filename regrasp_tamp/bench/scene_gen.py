@@ -22,6 +22,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from regrasp_tamp.assets.library import asset_library, get_asset
+from regrasp_tamp.errors import RegraspError
 from regrasp_tamp.gripper import axis_distance, grasps_match
 from regrasp_tamp.manip.grasp_synthesis import synthesize_grasps
 from regrasp_tamp.scene import Scene, SceneError, SceneObject, default_cameras
@@ -104,7 +105,9 @@ def generate_scene(index: int, seed: int = 0, config: SceneGenConfig = SceneGenC
                                list(draft.candidates), rng, seed, config)
         if scene is not None:
             return scene
-    raise RuntimeError(f"could not generate benchmark scene {index} in {config.max_tries} tries")
+    raise RegraspError(f"could not generate benchmark scene {index} with scene_gen seed {seed}: none of its "
+                       f"{config.max_tries} tries had a target grasp that needs a regrasp and is achievable "
+                       "(draw the set with another seed)")
 
 
 def scene_drafts(index: int, seed: int = 0, config: SceneGenConfig = SceneGenConfig()) -> Iterator[Draft]:
