@@ -91,3 +91,33 @@ def test_when_the_replan_finds_nothing_the_plan_goes_on_as_it_is(drifting, monke
     assert looped.origins == ("planned", "continued"), looped.summary_lines()
     (_, first), (continued, second) = looped.segments
     assert continued.steps == plan.steps[2:] and [r.kind for r in second.steps] == ["pick"]
+
+
+def test_a_pick_that_closes_on_nothing_is_seen_and_replanned_from_where_the_object_lies(drifting, monkeypatch):
+    """Planning from perception, a pick whose fingers never close (its opening held wide) lifts
+    nothing: the loop does not run the plan on, empty-handed; it looks again (the fingers closed on
+    nothing, so the hand is empty and the spoon is found where it lay) and re-plans from there."""
+    import regrasp_tamp.execution.closed_loop as closed_loop
+
+    scene, plan = drifting
+    pick = plan.steps[0]
+    wide = dataclasses.replace(pick, trajectory=dataclasses.replace(
+        pick.trajectory, opening=np.full_like(pick.trajectory.opening, pick.trajectory.opening.max())))
+    asked = []
+
+    def failing(state, **kwargs):
+        asked.append((state, kwargs["X_WO"]))
+        return Plan(state.name, False, reason="the streams ran dry")
+
+    monkeypatch.setattr(closed_loop, "solve_regrasp", failing)
+    looped = execute_closed_loop(dataclasses.replace(plan, steps=(wide, *plan.steps[1:])), scene,
+                                 sampler=HeuristicSampler(), max_replans=1, time_limit=30.0)
+    assert looped.origins == ("planned",) and not looped.success, looped.summary_lines()
+    (_, first), = looped.segments
+    assert [r.kind for r in first.steps] == ["pick"] and not first.steps[0].in_hand
+    assert first.drifted and first.final_held is None
+    assert looped.reason.startswith("spoon was not lifted with the hand in step 1 (pick spoon)")
+    assert looped.reason.endswith("re-planning from there failed: the streams ran dry")
+    (believed, X_WO), = asked
+    assert believed.held_object is None  # the hand is empty
+    np.testing.assert_allclose(X_WO["spoon"][:3, 3], pick.X_WO[:3, 3], atol=0.01)  # tracked where it lies

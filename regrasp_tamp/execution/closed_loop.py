@@ -28,7 +28,9 @@ again (`reperception.look_again`): the cameras' new view, each object's pose tra
 last view, the held object's grasp from its tracked pose and the hand; drift is judged on that, and
 re-aims are made on shapes estimated from the new view (`world.perceive_scene`), checked with the
 planner's tolerances for estimates (`WorldConfig.surface_tolerance_m`, `grip_tolerance_m`), re-plans
-from it.
+from it. A step that loses its object (a pick that lifts nothing, a slip) then stops the segment too
+(`ExecutionConfig.stop_on_loss` off): the hand is empty if its fingers closed on nothing; the run
+re-plans from what it sees, and ends there only when no re-plan is left or it finds nothing.
 The simulator's state is then only the world the next segment's physics runs in.
 """
 
@@ -186,7 +188,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
                                    placement_tol_deg=min(config.placement_tol_deg, stop_deg),
                                    grasp_drift_tol_m=min(config.grasp_drift_tol_m, REGRIP_TOL[0]),
                                    grasp_drift_tol_deg=min(config.grasp_drift_tol_deg, REGRIP_TOL[1]),
-                                   place_dwell_s=max(config.place_dwell_s, PLACE_DWELL_S))
+                                   place_dwell_s=max(config.place_dwell_s, PLACE_DWELL_S),
+                                   stop_on_loss=config.stop_on_loss and not perceiving)
     look = first_look(scene) if perceiving else None
     segments: list[tuple[Plan, Execution]] = []
     origins, origin = [], "planned"
@@ -204,6 +207,7 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
             return outcome(run.success, run.reason)
         done, rest = plan.steps[:len(run.steps)], plan.steps[len(run.steps):]
         why = run.reason or f"step {done[-1].describe()}"
+        lost = not run.steps[-1].in_hand  # a pick that lifted nothing, an object that slipped: re-plan
         try:
             scene = scene_at_state(scene, run, len(segments))  # the world, for the next segment's physics
             if perceiving:
@@ -212,11 +216,11 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
                 off_m, off_deg, pushed_m, pushed_deg = seen_drift(look, previous, done)
                 tol = REGRIP_TOL if done[-1].kind == "pick" else REAIM_TOL
                 pushed = pushed_m > config.disturbance_tol_m or pushed_deg > config.disturbance_tol_deg
-                if off_m <= tol[0] and off_deg <= tol[1] and not pushed:
+                if off_m <= tol[0] and off_deg <= tol[1] and not pushed and not lost:
                     plan, origin = dataclasses.replace(plan, steps=rest), "continued"
                     continue
-                beyond = pushed or off_m > config.grasp_tol_m or off_deg > config.grasp_tol_deg
-                steps = _reaimed_as_seen(rest, look, planner) if reaim else None
+                beyond = lost or pushed or off_m > config.grasp_tol_m or off_deg > config.grasp_tol_deg
+                steps = _reaimed_as_seen(rest, look, planner) if reaim and not lost else None
             else:
                 beyond = _beyond(run.steps[-1], config)
                 steps = None if not reaim else (reaimed if rest[0].kind == "pick" else reaimed_place)(rest, scene)
@@ -226,6 +230,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
             plan, origin = dataclasses.replace(plan, steps=steps), "re-aimed"
             continue
         if origins.count("re-planned") >= max_replans or not beyond:
+            if lost:
+                return outcome(False, why)
             plan, origin = dataclasses.replace(plan, steps=rest), "continued"
             continue
         try:
@@ -239,6 +245,8 @@ def execute_closed_loop(plan: Plan, scene: Scene, *, sampler=None, max_replans: 
             return outcome(False, f"after '{why}', the state could not be re-planned from: {err}")
         if replanned.success:
             plan, origin = replanned, "re-planned"
+        elif lost:
+            return outcome(False, f"{why}; re-planning from there failed: {replanned.reason}")
         else:  # the plan's own steps may still get there (the final grasp's tolerance decides)
             log.info("after '%s', re-planning failed (%s): the plan goes on as it is", why, replanned.reason)
             plan, origin = dataclasses.replace(plan, steps=rest), "continued"

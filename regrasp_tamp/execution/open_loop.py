@@ -46,6 +46,7 @@ from regrasp_tamp.sim.station import GRIPPER_JOINTS, Station, StationConfig, bui
 from regrasp_tamp.sim.visualization import record_step_labels
 
 CLOSED_TOL_M = 1e-3  # a planned opening within this of the grasp width means "closed on the object"
+EMPTY_HAND_M = 1e-3  # fingers closed to less than this apart hold nothing
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,9 @@ class ExecutionConfig:
     grasp_tol_m: float = 0.005  # final grasp: contact points against the target grasp's
     grasp_tol_deg: float = 5.0  # final grasp: approach direction against the target's
     pose_noise_m: float = 0.0  # with a seed: uniform xy noise on the resting objects' start poses
-    stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do)
+    stop_on_loss: bool = True  # stop once a step has lost its object from the hand (nothing left to do); off,
+    # with `stop_after_each_step` or `stop_on_drift`, a lost object stops the run as a drift (a closed loop
+    # looks again and re-plans)
     stop_on_drift: bool = False  # stop after a step that went off plan (for re-planning, see closed_loop)
     stop_after_each_step: bool = False  # stop after every step but the last (to look again, see closed_loop)
     check_scene: bool = True  # refuse a start with objects inside each other (off for a simulator's state)
@@ -493,11 +496,15 @@ def execute(plan: Plan, scene: Scene, *, meshcat: Meshcat | None = None, seed: i
                 message = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
                 return result(False, f"the simulation failed during step {i} ({step.describe()}): {message}",
                               records, sim_time=context.get_time())
-            if not records[-1].in_hand and config.stop_on_loss:
+            lost = not records[-1].in_hand
+            if lost and config.stop_on_loss:
                 return result(False, records[-1].reason, records, sim_time=context.get_time())
             off_plan = config.stop_on_drift and not records[-1].success
-            if i < len(plan.steps) and (config.stop_after_each_step or off_plan):
-                held = grasp_from_X_OG(probe.X_OC(step.object_name), probe.opening()) if step.kind == "pick" else None
+            if (i < len(plan.steps) or lost) and (config.stop_after_each_step or off_plan):
+                # What the hand holds, as its sensors tell: after a pick, the grasp the fingers' midpoint
+                # and opening give, unless they closed on nothing.
+                holding = step.kind == "pick" and probe.opening() > EMPTY_HAND_M
+                held = grasp_from_X_OG(probe.X_OC(step.object_name), probe.opening()) if holding else None
                 return result(False, records[-1].reason, records, sim_time=context.get_time(), drifted=True, held=held)
         off_plan = [r for r in records if not r.success]
         first = f" (first off-plan step: {off_plan[0].reason})" if off_plan else ""

@@ -63,13 +63,15 @@ def first_look(scene: Scene) -> Look:
     return Look(scene, clouds_W, X_WO, {})
 
 
-def expected_poses(previous: Look, steps: tuple[Step, ...], X_WG: np.ndarray) -> dict[str, np.ndarray]:
+def expected_poses(previous: Look, steps: tuple[Step, ...], X_WG: np.ndarray, holding: bool = True
+                   ) -> dict[str, np.ndarray]:
     """Where the executed `steps` should have left every object: placed ones at their planned X_WO,
-    the one picked last in the hand at X_WG X_GO of its planned grasp, the rest where last seen."""
+    the one picked last in the hand at X_WG X_GO of its planned grasp (where it was picked from if
+    the hand is not `holding` it: the fingers closed on nothing), the rest where last seen."""
     expected = dict(previous.X_WO)
     for step in steps:
         expected[step.object_name] = step.X_WO
-    if steps and steps[-1].kind == "pick":
+    if steps and steps[-1].kind == "pick" and holding:
         expected[steps[-1].object_name] = X_WG @ np.linalg.inv(X_OG_from_grasp(steps[-1].grasp))
     return expected
 
@@ -77,9 +79,10 @@ def expected_poses(previous: Look, steps: tuple[Step, ...], X_WG: np.ndarray) ->
 def look_again(world: Scene, previous: Look, steps: tuple[Step, ...], held_width_m: float | None) -> Look:
     """The state after `steps` were executed, from a new view of `world` (the real state, rendered
     only). `held_width_m`: the fingers' opening when the last step was a pick that holds its object
-    (None: the hand is empty). Raises `PerceptionError` when the target or the held object is lost."""
+    (None: the hand is empty, after a place or a pick that closed on nothing). Raises
+    `PerceptionError` when the target or the held object is lost."""
     clouds_W, X_WG, _ = _view(world, check_scene=False)
-    expected = expected_poses(previous, steps, X_WG)
+    expected = expected_poses(previous, steps, X_WG, holding=held_width_m is not None)
     held = steps[-1].object_name if steps and steps[-1].kind == "pick" and held_width_m is not None else None
     X_WO, lost = {}, {}
     for obj in previous.scene.objects:
