@@ -142,7 +142,6 @@ def test_the_same_index_and_seed_give_the_same_scene():
         assert pose_error(mine.X_WO, theirs.X_WO)[0] < 1e-8, mine.name
 
 
-
 def test_a_scene_that_cannot_be_generated_is_an_error_naming_it_and_the_seed():
     with pytest.raises(RegraspError, match=r"benchmark scene 7 with scene_gen seed 5: none of its 0 tries"):
         scene_gen.generate_scene(7, 5, scene_gen.SceneGenConfig(max_tries=0))
